@@ -48,3 +48,21 @@ def test_cg_boundary_brackets_the_onset(uh60):
         rf.cg_boundary(uh60, 90.0, 60.0, **kw)
     with pytest.raises(ValueError, match="tolerance must be positive"):
         rf.cg_boundary(uh60, 60.0, 90.0, tolerance=0, **kw)
+
+
+def test_step_boundaries_bracket_each_step(uh60):
+    steps = rf.MODEL_STEPS[1:3]  # corrected (listing model) and + rigid flap, couplings
+    kw = dict(modes="2+2", **FAST)
+    ladder = rf.model_ladder(uh60, [25.0, 50.0, 75.0, 90.0], steps=steps, **kw)
+    b = rf.step_boundaries(uh60, ladder, steps=steps, band_kt=180.0, tolerance=1.0, **kw)
+    for step in steps:
+        sb = b[step.name]
+        assert sb.stable_cg < sb.cg < sb.unstable_cg and sb.unstable_cg - sb.stable_cg == 25.0
+        assert not sb.ahead_of_grid
+    assert b[steps[1].name].cg < b[steps[0].name].cg  # the rigid flap mode and couplings move it forward
+    late = rf.step_boundaries(uh60, {s.name: rf.CGStudyResult(ladder[s.name].sweeps[2:]) for s in steps}, steps=steps,
+                              band_kt=180.0, tolerance=1.0, **kw)
+    assert late[steps[1].name].ahead_of_grid and late[steps[1].name].cg == 75.0
+    none = rf.step_boundaries(uh60, {s.name: rf.CGStudyResult(ladder[s.name].sweeps[:1]) for s in steps},
+                              steps=steps, band_kt=180.0, **kw)
+    assert none[steps[0].name].cg is None

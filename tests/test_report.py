@@ -1,6 +1,7 @@
 """rotorflutter.report: method agreement, table cells and CG findings from results."""
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 from rotorflutter import report
@@ -80,3 +81,36 @@ def test_convergence_table_shows_every_run():
     assert "| 4+4 | 174.6 (F2), 0.94% |  |" in t
     assert "| 2+1 | — | ill-posed |" in t
     assert "| 4+4, 50 elements | 174.6 |  |" in t
+
+
+def test_boundary_change_words():
+    assert report.boundary_change(73.24, 26.52) == "moves it forward from 73.2% to 26.5% chord"
+    assert report.boundary_change(26.5, 30.0) == "moves it aft from 26.5% to 30.0% chord"
+    assert report.boundary_change(26.5, 26.6, tolerance=0.25) == "leaves it at 26.6% chord"
+    assert report.boundary_change(None, 40.0) == "brings one in at 40.0% chord"
+    assert report.boundary_change(40.0, None) == "removes it (was 40.0% chord)"
+    assert report.boundary_change(None, None) == "leaves the CGs studied without one"
+
+
+def test_unstable_range_and_energy_table():
+    from rotorflutter.solvers.energy import EnergyBalance
+
+    st = SimpleNamespace(sweeps=[FakeSweep(25), FakeSweep(30, point(0.6, kind="unstable at the lowest speed")),
+                                 FakeSweep(45, point(0.6, kind="unstable at the lowest speed")),
+                                 FakeSweep(70, point(90.0))])
+    assert report.unstable_range(st) == (30, 45)
+    assert report.unstable_range(study((25, None), (70, 90.0))) is None
+    bal = EnergyBalance(1 + 30j, ("f0", "F1"), np.array([[-14.0, 27.0], [0.0, 0.5]]), 13.5)
+    table = report.energy_table(bal, {"f0": 0.9, "F1": 0.1}, {"f0": 0.8, "F1": 0.2})
+    assert "| f0–F1 | +27 |" in table and "| f0 | -14 | 85.0% |" in table and "**+13.5**" in table
+
+
+def test_compact_cells_and_methods_agree():
+    low = point(0.6, w=32.1, mode="f0", kind="unstable at the lowest speed")
+    assert report.flutter_cell(FakeSweep(40, low), compact=True) == "from 0.6 kt (f0)"
+    assert report.flutter_cell(FakeSweep(75, point(66.1, mode="f2")), compact=True) == "66.1 kt (f2)"
+    assert "| from 0.6 kt (f0) |" in report.cg_table({"a": SimpleNamespace(sweeps=[FakeSweep(40, low)])}, compact=True)
+    other = point(0.6, w=31.0, mode="f0", kind="unstable at the lowest speed")
+    assert report.methods_agree(low, other) and report.points_differ(low, other)  # same onset, other frequency
+    assert report.methods_agree(point(66.1), point(66.1)) and not report.methods_agree(point(66.1), None)
+    assert not report.methods_agree(low, point(66.1))

@@ -488,7 +488,8 @@ def test_thesis_model_is_ill_posed_with_two_torsion_modes():
     positive definite with one torsion mode at every CG, but indefinite for CG >= 50% chord
     once 2+2 or more modes are used; such sweeps are refused (no flutter points), and the
     crossing the listing's behaviour produces there is far outside the forward-flight range."""
-    from rotorflutter.studies.prepare import mass_definiteness, prepare, structure, DEFAULTS
+    from rotorflutter.studies.notes import mass_definiteness
+    from rotorflutter.studies.prepare import prepare, structure, DEFAULTS
     from rotorflutter.blade import chord_percent_to_cg_offset
 
     a = load_blade(ROOT / "parameters" / "uh60a.yaml")

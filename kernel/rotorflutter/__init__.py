@@ -28,7 +28,7 @@ from .structure.modes import beam_roots, build_modes, southwell_coefficients  # 
 from .results import CGStudyResult, FlutterPoint, OverspeedComparison, SweepResult, TypicalSectionFlutter  # noqa: E402
 from .studies import (  # noqa: E402
     CORRECTED_MODES, CompressibilityLimitWarning, ConvergenceResult, IllPosedModelWarning, UnrealizableSectionWarning, cg_study, convergence_study,
-    MODEL_STEPS, cg_boundary, control_stiffness_for, fan_diagram, model_ladder, lowest_torsion_frequency, natural_frequencies, overspeed_comparison,
+    MODEL_STEPS, cg_boundary, control_stiffness_for, fan_diagram, model_ladder, step_boundaries, lowest_torsion_frequency, natural_frequencies, overspeed_comparison,
     reduced_frequencies, root_energy_balance, sweep,
 )
 from .aero.theodorsen import theodorsen  # noqa: E402
@@ -39,7 +39,7 @@ __all__ = [
     "CORRECTED_MODES", "Blade", "BladeFileError", "CGStudyResult", "ConvergenceResult", "Defects", "IllPosedModelWarning",
     "CompressibilityLimitWarning", "Physics", "FlutterPoint", "OverspeedComparison", "SweepResult",
     "TypicalSectionFlutter", "UnrealizableSectionError", "UnrealizableSectionWarning", "beam_roots", "build_modes",
-    "MODEL_STEPS", "cg_boundary", "cg_study", "control_stiffness_for", "model_ladder", "convergence_study", "fan_diagram", "lowest_torsion_frequency",
+    "MODEL_STEPS", "cg_boundary", "cg_study", "control_stiffness_for", "model_ladder", "step_boundaries", "convergence_study", "fan_diagram", "lowest_torsion_frequency",
     "root_energy_balance", "load_blade", "natural_frequencies", "overspeed_comparison", "parse_blade", "parse_modes", "reduced_frequencies", "southwell_coefficients",
     "sweep", "theodorsen", "typical_section_flutter",
 ]

@@ -39,27 +39,44 @@ def describe_point(f, speed_range_kt=None) -> str:
     return f"{f.mode} at {f.forward_speed_kt:.1f} kt, {f.frequency_rad_s:.1f} rad/s ({method}{extra})"
 
 
-def flutter_cell(sweep_result, ill_posed_text: str = "ill-posed (not solved)") -> str:
-    """A table cell for one sweep: '174.6 kt, 168.8 rad/s (F2)', '—' or the ill-posed marker."""
+def flutter_cell(sweep_result, ill_posed_text: str = "ill-posed (not solved)", compact: bool = False) -> str:
+    """A table cell for one sweep: '174.6 kt, 168.8 rad/s (F2)', '—' or the ill-posed marker.
+
+    ``compact``: no frequency, and a root unstable from the sweep's lowest speed as 'from 0.6 kt (f0)'.
+    """
     f = sweep_result.first_flutter()
     if f is None:
         return ill_posed_text if (sweep_result.ill_posed and not sweep_result.flutter) else "—"
     if f.kind == "divergence":
         return f"{f.forward_speed_kt:.1f} kt, divergence"
     if f.kind == "unstable at the lowest speed":
+        if compact:
+            return f"from {f.forward_speed_kt:.1f} kt ({f.mode})"
         return f"unstable from {f.forward_speed_kt:.1f} kt (the lowest speed), {f.frequency_rad_s:.1f} rad/s ({f.mode})"
+    if compact:
+        return f"{f.forward_speed_kt:.1f} kt ({f.mode})"
     return f"{f.forward_speed_kt:.1f} kt, {f.frequency_rad_s:.1f} rad/s ({f.mode})"
 
 
-def cg_table(studies: dict, label: str = "analysis") -> str:
-    """A GFM table: one row per named CG study, one column per CG (they must share the CGs)."""
+def methods_agree(a, b) -> bool:
+    """Whether two solvers' first flutter points agree: both unstable from the lowest speed of the sweep
+    (the same onset, whatever the frequency), or :func:`points_differ` finds no difference."""
+    lowest = "unstable at the lowest speed"
+    if a is not None and b is not None and a.kind == lowest and b.kind == lowest:
+        return True
+    return not points_differ(a, b)
+
+
+def cg_table(studies: dict, label: str = "analysis", compact: bool = False) -> str:
+    """A GFM table: one row per named CG study, one column per CG (they must share the CGs); ``compact`` cells
+    as :func:`flutter_cell`'s."""
     first = next(iter(studies.values()))
     cgs = [s.cg_chord_percent for s in first.sweeps]
     lines = [f"| {label} | " + " | ".join(f"{c:.4g}%" for c in cgs) + " |", "|" + "---|" * (len(cgs) + 1)]
     for name, st in studies.items():
         if [s.cg_chord_percent for s in st.sweeps] != cgs:
             raise ValueError(f"study {name!r} has other CG positions than {next(iter(studies))!r}")
-        lines.append(f"| {name} | " + " | ".join(flutter_cell(s) for s in st.sweeps) + " |")
+        lines.append(f"| {name} | " + " | ".join(flutter_cell(s, compact=compact) for s in st.sweeps) + " |")
     return "\n".join(lines)
 
 
@@ -119,3 +136,38 @@ def crossing_cg(study, band_kt: float):
                 return c1
             return c0 + (v0 - band_kt) / (v0 - v1) * (c1 - c0)
     return None
+
+
+def boundary_change(before, after, tolerance: float = 0.0) -> str:
+    """How a CG flutter boundary (% chord, None: none in the CGs studied) moved between two model steps.
+
+    'moves it forward from 73.2% to 26.5% chord', 'moves it aft …', 'leaves it at 73.2% chord',
+    'brings one in at 26.5% chord', 'removes it (was 73.2% chord)' or 'leaves the CGs studied
+    without one'. Changes within ``tolerance`` (% chord, the bisection's) leave it in place.
+    """
+    if before is None and after is None:
+        return "leaves the CGs studied without one"
+    if before is None:
+        return f"brings one in at {after:.1f}% chord"
+    if after is None:
+        return f"removes it (was {before:.1f}% chord)"
+    if abs(after - before) <= tolerance:
+        return f"leaves it at {after:.1f}% chord"
+    way = "forward" if after < before else "aft"
+    return f"moves it {way} from {before:.1f}% to {after:.1f}% chord"
+
+
+def unstable_range(study, kind: str = "unstable at the lowest speed"):
+    """(first, last) CG (% chord) of a CG study whose first flutter point is of ``kind`` (None if none)."""
+    cgs = [s.cg_chord_percent for s in study.sweeps if s.first_flutter() is not None and s.first_flutter().kind == kind]
+    return (min(cgs), max(cgs)) if cgs else None
+
+
+def energy_table(balance, kinetic: dict, strain: dict, count: int = 5) -> str:
+    """A GFM table of the largest contributions to a root's decay rate and each mode's energy share."""
+    lines = ["| mode or pair | contribution to σ (1/s) | energy share |", "|---|---|---|"]
+    for name, value in balance.ranked(count):
+        share = (f"{50.0 * (kinetic[name] + strain[name]):.1f}%" if name in kinetic else "")
+        lines.append(f"| {name} | {value:+.3g} | {share} |")
+    lines.append(f"| **sum = σ** | **{balance.decay_rate:+.3g}** | |")
+    return "\n".join(lines)

@@ -2,13 +2,14 @@
 from .convergence import ConvergenceResult, convergence_study
 from .frequencies import (NaturalFrequencies, control_stiffness_for, fan_diagram, lowest_torsion_frequency,
                           natural_frequencies)
-from .ladder import MODEL_STEPS, ModelStep, cg_boundary, model_ladder
+from .ladder import MODEL_STEPS, ModelStep, StepBoundary, cg_boundary, model_ladder, step_boundaries
 from .mechanism import root_energy_balance
-from .prepare import (CORRECTED_MODES, METHODS, CompressibilityLimitWarning, IllPosedModelWarning,
-                      UnrealizableSectionWarning, blade_modes)
+from .notes import MACH_LIMIT, CompressibilityLimitWarning, IllPosedModelWarning, UnrealizableSectionWarning
+from .prepare import CORRECTED_MODES, MACH_CAP, METHODS, blade_modes
 from .sweeps import ReducedFrequencies, cg_study, overspeed_comparison, reduced_frequencies, sweep
 
-__all__ = ["CORRECTED_MODES", "METHODS", "MODEL_STEPS", "ModelStep", "cg_boundary", "model_ladder", "CompressibilityLimitWarning", "ConvergenceResult", "IllPosedModelWarning", "NaturalFrequencies",
+__all__ = ["CORRECTED_MODES", "MACH_CAP", "MACH_LIMIT", "METHODS", "MODEL_STEPS", "ModelStep", "StepBoundary", "cg_boundary", "model_ladder",
+           "step_boundaries", "CompressibilityLimitWarning", "ConvergenceResult", "IllPosedModelWarning", "NaturalFrequencies",
            "ReducedFrequencies", "control_stiffness_for", "fan_diagram", "lowest_torsion_frequency", "natural_frequencies",
            "root_energy_balance",
            "UnrealizableSectionWarning", "blade_modes", "cg_study", "convergence_study", "overspeed_comparison",

@@ -15,7 +15,8 @@ import numpy as np
 from ..analysis import parse_modes
 from ..blade import Blade
 from ..results import _JSON, _clean, _write_rows
-from .prepare import IllPosedModelWarning, UnrealizableSectionWarning, default_method, merged_options, resolve_cg
+from .notes import IllPosedModelWarning, UnrealizableSectionWarning
+from .prepare import default_method, merged_options, resolve_cg
 from .sweeps import sweep
 
 #: Mode sets tried by default, in this order.

@@ -15,7 +15,8 @@ from ..blade import cg_offset_to_chord_percent
 from ..results import FT, KNOT, FlutterPoint, SweepResult
 from ..solvers import kmethod as km
 from ..solvers.model import energy_fractions
-from .prepare import ILL_POSED_LIMIT, Prepared, ill_posed_note, mass_definiteness, physics_notes, solve, structure
+from .notes import ILL_POSED_LIMIT, ill_posed_note, mass_definiteness, physics_notes
+from .prepare import Prepared, solve, structure
 
 
 def sweep_at(prep: Prepared, cg_offset: float) -> SweepResult:

@@ -13,7 +13,8 @@ import warnings
 from dataclasses import dataclass
 
 from ..blade import Blade, chord_percent_to_cg_offset
-from .prepare import IllPosedModelWarning, UnrealizableSectionWarning, merged_options, prepare, resolve_physics
+from .notes import IllPosedModelWarning, UnrealizableSectionWarning
+from .prepare import merged_options, prepare, resolve_physics
 from .sweeps import cg_study, sweep_at
 
 
@@ -53,6 +54,24 @@ MODEL_STEPS = (
 )
 
 
+def _step_blade(blade: Blade, step: ModelStep, control_stiffness: float | None) -> Blade:
+    """The blade of a step: with ``control_stiffness`` (N·m/rad) where the step needs one."""
+    if not step.needs_control_stiffness:
+        return blade
+    bl = blade if control_stiffness is None else blade.with_(control_stiffness=float(control_stiffness))
+    if bl.control_stiffness is None:
+        raise ValueError(f"{blade.source}: step {step.name!r} needs a control_stiffness (blade file or argument)")
+    return bl
+
+
+def _step_options(step: ModelStep, options: dict) -> dict:
+    """Common options under the step's own; the k-method step keeps the listing's speed points."""
+    kw = {**options, **step.options}
+    if step.options.get("method") == "k":
+        kw.pop("points", None)
+    return kw
+
+
 def model_ladder(blade: Blade, cg_chord_percent, *, control_stiffness: float | None = None, steps=MODEL_STEPS,
                  **options) -> dict:
     """A CG study for every model step: {step name: CGStudyResult}.
@@ -72,19 +91,55 @@ def model_ladder(blade: Blade, cg_chord_percent, *, control_stiffness: float | N
     """
     out = {}
     for step in steps:
-        bl = blade
-        if step.needs_control_stiffness:
-            if control_stiffness is not None:
-                bl = blade.with_(control_stiffness=float(control_stiffness))
-            if bl.control_stiffness is None:
-                raise ValueError(f"{blade.source}: step {step.name!r} needs a control_stiffness (blade file or argument)")
-        kw = {**options, **step.options}
-        if step.options.get("method") == "k":  # the thesis step keeps its own points and modes
-            kw.pop("points", None)
+        bl = _step_blade(blade, step, control_stiffness)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UnrealizableSectionWarning)
             warnings.simplefilter("ignore", IllPosedModelWarning)
-            out[step.name] = cg_study(bl, cg_chord_percent=cg_chord_percent, **kw)
+            out[step.name] = cg_study(bl, cg_chord_percent=cg_chord_percent, **_step_options(step, options))
+    return out
+
+
+@dataclass(frozen=True)
+class StepBoundary:
+    """Where a step's blade starts to be unstable inside the band.
+
+    ``cg``: the bisected boundary, % chord (None: stable at every CG studied); ``stable_cg``
+    and ``unstable_cg``: the grid CGs that bracket it (``stable_cg`` None when the first CG
+    studied is already unstable: the boundary is at or ahead of it, ``cg`` is that CG).
+    """
+
+    cg: float | None
+    stable_cg: float | None
+    unstable_cg: float | None
+
+    @property
+    def ahead_of_grid(self) -> bool:
+        return self.cg is not None and self.stable_cg is None
+
+
+def step_boundaries(blade: Blade, ladder: dict, *, band_kt: float = 180.0, tolerance: float = 0.1,
+                    control_stiffness: float | None = None, steps=MODEL_STEPS, **options) -> dict:
+    """The CG flutter boundary of every step of a :func:`model_ladder`: {step name: StepBoundary}.
+
+    The first CG of the step's study that is unstable inside 0…``band_kt`` and the one before it
+    bracket the boundary, which :func:`cg_boundary` bisects to ``tolerance`` (% chord). Options
+    as for :func:`model_ladder` (use the same ones).
+    """
+    out = {}
+    for step in steps:
+        sweeps = ladder[step.name].sweeps
+        hits = [i for i, s in enumerate(sweeps) if unstable_within(s, band_kt)]
+        if not hits:
+            out[step.name] = StepBoundary(None, None, None)
+            continue
+        i = hits[0]
+        if i == 0:
+            out[step.name] = StepBoundary(float(sweeps[0].cg_chord_percent), None, float(sweeps[0].cg_chord_percent))
+            continue
+        lo, hi = float(sweeps[i - 1].cg_chord_percent), float(sweeps[i].cg_chord_percent)
+        cg = cg_boundary(_step_blade(blade, step, control_stiffness), lo, hi, band_kt=band_kt, tolerance=tolerance,
+                         **_step_options(step, options))
+        out[step.name] = StepBoundary(cg, lo, hi)
     return out
 
 

@@ -16,8 +16,8 @@ from ..blade import cg_offset_to_chord_percent
 from ..results import FT, KNOT, FlutterPoint, SweepResult
 from ..solvers.branches import RootSweep, branch_arrays, branch_labels, solve_branches
 from ..solvers.model import AeroelasticModel
-from .prepare import (ILL_POSED_LIMIT, Prepared, _wake_applies, ill_posed_note, mass_definiteness, physics_notes,
-                      structure)
+from .notes import ILL_POSED_LIMIT, ill_posed_note, mass_definiteness, physics_notes
+from .prepare import Prepared, structure, wake_applies
 
 
 def blade_model(prep: Prepared, cg_offset: float) -> AeroelasticModel:
@@ -66,7 +66,7 @@ def sweep_at(prep: Prepared, cg_offset: float) -> SweepResult:
     rs = solve_branches(model, prep.speeds, prep.method, unit=(KNOT, "kt"))
     notes += rs.notes
     labels = branch_labels(model, rs)
-    if _wake_applies(prep):
+    if wake_applies(prep):
         # Loewy's function is a harmonic (real-frequency) theory and p-k evaluates it at ω = Im p: a root
         # that grows faster than it oscillates (σ > ω) is outside both; it is not reported as flutter
         far = [c for c in rs.crossings if c.kind != "divergence" and c.root.real > abs(c.root.imag)]

@@ -8,7 +8,6 @@ unit in the name.
 """
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -17,20 +16,12 @@ import numpy as np
 from .. import listing
 from ..aero import strip
 from ..analysis import CONDITIONS, SPANS, Defects, Physics, parse_modes
-from ..blade import Blade, cg_offset_to_chord_percent, chord_percent_to_cg_offset
+from ..blade import Blade, chord_percent_to_cg_offset
 from ..errors import UnrealizableSectionError
 from ..results import FT
 from ..solvers import kmethod as km
 from ..structure.assembly import RitzStructure, assemble, ritz_structure
 from ..structure.modes import ModeSet, build_modes, mass_matrix
-
-
-class UnrealizableSectionWarning(UserWarning):
-    """Thesis fidelity ran CG positions where Iα,ea < m (xα b)² (no real section)."""
-
-
-class IllPosedModelWarning(UserWarning):
-    """The structural mass matrix is not positive definite at some CG positions (no flutter solved there)."""
 
 
 #: Solvers: the listing's k-method (V-g), the p-k method (true damping at real speeds), the p-method.
@@ -151,35 +142,11 @@ class Prepared:
                                                         beta_elements=self.beta_elements(speeds))
 
 
-def _wake_applies(prep: Prepared) -> bool:
+def wake_applies(prep: Prepared) -> bool:
     """Loewy's returning wake acts: switched on, hover (over-speed), p-k, and the blade file gives the inflow."""
     bl = prep.blade
     return (prep.physics.returning_wake and prep.condition == "overspeed" and prep.method == "pk"
             and bl.inflow_ratio is not None and bl.blade_count is not None)
-
-
-def physics_notes(prep: Prepared) -> list:
-    """Notes where a switched-on physics item cannot act on this blade."""
-    phys, bl, out = prep.physics, prep.blade, []
-    if phys.rigid_flap and bl.root != "hinged":
-        out.append("rigid flap mode switched on, but the blade is a cantilever: it has none")
-    if phys.control_system and bl.control_stiffness is None:
-        out.append("control system switched on, but the blade file gives no control_stiffness: torsion root clamped")
-    if phys.hinge_to_tip and bl.root_cutout > bl.hinge_offset:
-        out.append(f"no lift inboard of the root cut-out at {bl.root_cutout:.3f} m")
-    if phys.returning_wake and not _wake_applies(prep):
-        why = ("it applies to hover and the over-speed hover, not forward flight" if prep.condition != "overspeed" else
-               "it needs the p-k method (each root's frequency ratio ω/Ω)" if prep.method != "pk" else
-               "the blade file gives no inflow_ratio (or thrust_coefficient) and blade_count")
-        out.append(f"returning wake switched on, but {why}: Theodorsen's wake is used")
-    if phys.compressibility:
-        m = prep.mach(prep.speeds[-1:])[0]
-        beyond = prep.element_radius[m > MACH_LIMIT]
-        if beyond.size:
-            out.append(f"local Mach number above {MACH_LIMIT:g} (the Prandtl–Glauert correction's validity) outboard "
-                       f"of r = {beyond.min():.3f} m (r/R = {beyond.min() / bl.radius:.2f}) at the highest speed; tip "
-                       f"Mach {m.max():.2f}" + (f", held at {MACH_CAP:g}" if m.max() > MACH_CAP else ""))
-    return out
 
 
 def resolve_physics(model, physics) -> Physics:
@@ -250,7 +217,7 @@ def prepare(blade, *, fidelity, defects, modes, elements, speed_range_ft_s, poin
     prep = Prepared(blade, fidelity, d, condition, basis, speeds, float("nan"), None, None, q1, radius, fast,
                     bool(matched), method, ill_posed, phys, ritz, length, r0,
                     np.ascontiguousarray(basis.shapes * lift[:, None]))
-    if _wake_applies(prep):
+    if wake_applies(prep):
         # spacing of the wake layers of successive blade passages: h = 2π λ R / N
         prep.wake_spacing = 2.0 * np.pi * blade.inflow_ratio * blade.radius / (blade.blade_count * blade.semichord)
     if ritz is None:
@@ -352,57 +319,6 @@ def structure(prep: Prepared, cg_offset: float) -> Structure:
     return Structure(M, np.diag(mii * om0**2), np.diag(mii * ms.centrifugal), i_ea, prep.rotor_speed)
 
 
-#: A mass matrix whose scaled smallest eigenvalue is at or below this is not positive definite.
-ILL_POSED_LIMIT = 1e-12
-
-
-def mass_definiteness(M: np.ndarray) -> float:
-    """Smallest eigenvalue of the diagonally scaled mass matrix D^-1/2 M D^-1/2 (≤ 0: not positive definite).
-
-    Scaling makes the test independent of the coordinates' units (m, rad).
-    """
-    d = 1.0 / np.sqrt(np.abs(np.diag(M)))
-    return float(np.linalg.eigvalsh(M * d[:, None] * d[None, :]).min())
-
-
-def ill_posed_note(prep: Prepared, cg_offset: float, lam: float) -> str:
-    """The one-line note of a CG position whose mass matrix is not positive definite."""
-    ms = prep.modes
-    pct = cg_offset_to_chord_percent(cg_offset, prep.blade.elastic_axis)
-    return (f"ill-posed model at CG {pct:.1f}% chord with modes {ms.n_bending}+{ms.n_torsion}: the structural mass "
-            f"matrix is not positive definite (scaled eigenvalue {lam:.3g}; negative kinetic energy, imaginary "
-            + ("frequencies in vacuum); I_alpha about the EA is held fixed (the listing) while the CG moves aft, "
-               if prep.defects.fixed_pitch_inertia else "frequencies in vacuum); ")
-            + ("solved anyway as the listing does (ill_posed='solve')" if prep.ill_posed == "solve" else
-               "no flutter points are computed here (ill_posed='solve' runs it as the listing does)"))
-
-
-class CompressibilityLimitWarning(UserWarning):
-    """Strips beyond the validity of the Prandtl–Glauert correction (local Mach above MACH_LIMIT)."""
-
-
-def warn_compressibility(prep: Prepared) -> None:
-    """One warning naming the span where the corrected sweep's local Mach number exceeds the validity limit."""
-    for note in physics_notes(prep):
-        if note.startswith("local Mach number above"):
-            warnings.warn(f"{prep.blade.source}: {note}", CompressibilityLimitWarning, stacklevel=3)
-
-
-def warn_ill_posed(prep: Prepared, cgs) -> None:
-    """One IllPosedModelWarning naming the CG positions where the mass matrix is indefinite."""
-    bad = []
-    for x in cgs:
-        if mass_definiteness(structure(prep, float(x)).M) <= ILL_POSED_LIMIT:
-            bad.append(cg_offset_to_chord_percent(float(x), prep.blade.elastic_axis))
-    if bad:
-        ms = prep.modes
-        warnings.warn(
-            f"{prep.blade.source}: the structural mass matrix is not positive definite (ill-posed model) with modes "
-            f"{ms.n_bending}+{ms.n_torsion} at CG {', '.join(f'{c:.1f}%' for c in bad)} chord"
-            + ("; solved anyway (ill_posed='solve')" if prep.ill_posed == "solve" else "; no flutter points there"),
-            IllPosedModelWarning, stacklevel=3)
-
-
 def solve(prep, A, M, K, track, start):
     """The k-method at every point: A (ns, n, n), stiffness K (ns, n, n); see :func:`rotorflutter.solvers.kmethod.solve_sweep`."""
     w = np.ascontiguousarray(np.diag(M).copy())
@@ -428,24 +344,8 @@ def resolve_cg(blade, cg_offset, cg_chord_percent):
     return cgs
 
 
-def warn_unrealizable(blade, cgs, defects):
-    if not defects.fixed_pitch_inertia:
-        return
-    bad = [x for x in cgs if blade.pitch_inertia - blade.parallel_axis(x) <= 0]
-    if bad:
-        pct = ", ".join(f"{cg_offset_to_chord_percent(x, blade.elastic_axis):.1f}%" for x in bad)
-        limit = np.sqrt(blade.pitch_inertia / blade.mass_per_length) / blade.semichord
-        warnings.warn(
-            f"{blade.source}: I_alpha about the EA held fixed (thesis): the section is unrealizable "
-            f"(I_alpha,ea < m (x_alpha b)^2, cg_offset > {limit:.3f}) at CG {pct} chord",
-            UnrealizableSectionWarning, stacklevel=3)
-
-
 #: Highest Mach number the Prandtl–Glauert correction is evaluated at (it is singular at 1).
 MACH_CAP = 0.95
-#: Validity limit of the Prandtl–Glauert correction of unsteady lift: beyond it a note and a warning.
-MACH_LIMIT = 0.7
-
 #: Speeds of a p-k or p sweep by default (crossings are refined, ambiguous steps halved).
 PK_POINTS = 61
 

@@ -10,8 +10,9 @@ import numpy as np
 from ..blade import Blade
 from ..results import FT, CGStudyResult, OverspeedComparison, SweepResult
 from . import kmethod, pk
-from .prepare import (CompressibilityLimitWarning, IllPosedModelWarning, UnrealizableSectionWarning, merged_options,
-                      prepare, resolve_cg, warn_compressibility, warn_ill_posed, warn_unrealizable)
+from .notes import (CompressibilityLimitWarning, IllPosedModelWarning, UnrealizableSectionWarning, warn_compressibility,
+                    warn_ill_posed, warn_unrealizable)
+from .prepare import merged_options, prepare, resolve_cg
 
 
 def sweep_at(prep, cg_offset: float) -> SweepResult:
