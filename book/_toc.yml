@@ -8,5 +8,6 @@ chapters:
   - file: cg_study
   - file: overspeed
   - file: audit
+  - file: beyond
   - file: validation
   - file: references

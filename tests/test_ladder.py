@@ -66,3 +66,26 @@ def test_step_boundaries_bracket_each_step(uh60):
     none = rf.step_boundaries(uh60, {s.name: rf.CGStudyResult(ladder[s.name].sweeps[:1]) for s in steps},
                               steps=steps, band_kt=180.0, **kw)
     assert none[steps[0].name].cg is None
+
+
+def test_band_limited_sweep_keeps_the_speed_step():
+    from rotorflutter.studies.ladder import BAND_MARGIN, band_limited
+    kw = band_limited((1.0, 901.0), 61, 180.0)
+    lo, hi = kw["speed_range_ft_s"]
+    assert lo == 1.0 and hi == pytest.approx(BAND_MARGIN * 180.0 * 1852.0 / 3600.0 / 0.3048)
+    assert (hi - lo) / (kw["points"] - 1) <= 900.0 / 60 + 1e-12  # no coarser than the full range's step
+    assert (hi - lo) / (kw["points"] - 2) > 900.0 / 60  # and no finer than it needs to be
+    assert band_limited((1.0, 200.0), 61, 180.0) == {}  # the range ends inside the band: unchanged
+
+
+@pytest.mark.parametrize("cg", [75.0, 40.0])
+def test_band_limited_sweep_finds_the_full_sweeps_onset(uh60, cg):
+    """The first instability inside the band is the same whether the sweep stops above the band or not."""
+    from rotorflutter.studies.ladder import band_limited
+    bl = uh60.with_(control_stiffness=5.272e4)
+    opts = dict(elements=30, modes="3+3", speed_range_ft_s=(1.0, 901.0), points=61)
+    full = rf.sweep(bl, cg_chord_percent=cg, **opts).first_flutter(180.0)
+    short = rf.sweep(bl, cg_chord_percent=cg, **{**opts, **band_limited((1.0, 901.0), 61, 180.0)}).first_flutter(180.0)
+    assert full is not None and short is not None
+    assert short.kind == full.kind and short.mode == full.mode
+    assert short.forward_speed_kt == pytest.approx(full.forward_speed_kt, rel=1e-6)

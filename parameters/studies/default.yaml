@@ -10,4 +10,5 @@ flutter_sweep: {cg_chord_percent: 75.0, fidelity: thesis, modes: "3", elements: 
 cg_study: {cg_first: 25.0, cg_last: 90.0, cg_step: 2.5, vg_cg_chord_percent: [60.0, 70.0, 75.0, 85.0], speed_min_ft_s: 1.0, speed_max_ft_s: 901.0, points: 300, elements: 100, modes: 3, band_kt: 180.0, convergence_cg: [40.0, 60.0, 75.0, 90.0], mode_sets: ["2+1", "3+2", "3+3", "4+4", "5+5", "6+6"], element_counts: [50, 100, 200], convergence_tolerance: 0.005}
 overspeed: {cg_first: 25.0, cg_last: 90.0, cg_step: 2.5, vg_cg_chord_percent: 75.0, speed_min_ft_s: 1.0, speed_max_ft_s: 901.0, points: 300, elements: 100, modes: 3, band_kt: 180.0}
 audit: {cg_chord_percent: [65.0, 70.0, 75.0, 80.0, 90.0], vg_cg_chord_percent: 75.0, speed_min_ft_s: 1.0, speed_max_ft_s: 901.0, points: 300, elements: 100}
+beyond: {cg_first: 25.0, cg_last: 90.0, cg_step: 5.0, speed_min_ft_s: 1.0, speed_max_ft_s: 901.0, points: 61, elements: 100, band_kt: 180.0, boundary_tolerance: 0.25, torsion_per_rev: 4.3, thrust_coefficient: 0.0066, hover_cg_chord_percent: 40.0, check_cg_chord_percent: [40.0, 75.0, 90.0], mode_sets: ["3+3", "4+4", "5+5"], element_counts: [50, 100, 200]}
 validation: {}

@@ -513,6 +513,10 @@ uh60a_fan_plot:
     stiffness and lag damper of its model.
   primary_source_verified: false
   rotor_speed: 27.0 rad/s
+  applies_to:  # a blade file is compared with these values only if it is this rotor (within the tolerance)
+    radius_m: 8.1788          # 322 in (26.83 ft)
+    rotor_speed_rad_s: 27.0
+    tolerance: 0.02
   per_rev:   # Hz at 100% rotor speed / 4.297 Hz
     flap_rigid: 1.044
     flap_2: 2.841

@@ -12,9 +12,12 @@ from __future__ import annotations
 import warnings
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..blade import Blade, chord_percent_to_cg_offset
+from ..results import FT, KNOT
 from .notes import IllPosedModelWarning, UnrealizableSectionWarning
-from .prepare import merged_options, prepare, resolve_physics
+from .prepare import PK_POINTS, default_method, merged_options, prepare, resolve_physics
 from .sweeps import cg_study, sweep_at
 
 
@@ -138,7 +141,7 @@ def step_boundaries(blade: Blade, ladder: dict, *, band_kt: float = 180.0, toler
             continue
         lo, hi = float(sweeps[i - 1].cg_chord_percent), float(sweeps[i].cg_chord_percent)
         cg = cg_boundary(_step_blade(blade, step, control_stiffness), lo, hi, band_kt=band_kt, tolerance=tolerance,
-                         **_step_options(step, options))
+                         bracket_checked=True, **_step_options(step, options))
         out[step.name] = StepBoundary(cg, lo, hi)
     return out
 
@@ -149,8 +152,12 @@ def unstable_within(result, band_kt: float) -> bool:
 
 
 def cg_boundary(blade: Blade, stable_cg: float, unstable_cg: float, *, band_kt: float = 180.0,
-                tolerance: float = 0.1, **options) -> float:
+                tolerance: float = 0.1, bracket_checked: bool = False, **options) -> float:
     """CG position (% chord) where the blade starts to flutter inside 0…``band_kt``, by bisection.
+
+    The p-k and p sweeps of the bisection stop just above the band (the damping at each speed
+    does not depend on the speeds above it), with the speed step of the full range; the
+    k-method keeps its full reduced-frequency sweep.
 
     Parameters
     ----------
@@ -161,12 +168,19 @@ def cg_boundary(blade: Blade, stable_cg: float, unstable_cg: float, *, band_kt: 
         Forward speed band, kt.
     tolerance : float
         Width of the final bracket, % chord; the midpoint is returned.
+    bracket_checked : bool
+        The caller has swept both ends already (as :func:`step_boundaries` does): do not sweep
+        them again.
     **options
         Sweep options (``fidelity``, ``model``, ``physics``, ``method``, ``modes``, …).
     """
     if not tolerance > 0:
         raise ValueError(f"tolerance must be positive, got {tolerance}")
-    prep = prepare(blade, **merged_options(options))
+    opts = merged_options(options)
+    method = opts["method"] or default_method(opts["fidelity"])
+    if method != "k":
+        opts = {**opts, **band_limited(opts["speed_range_ft_s"], opts["points"], band_kt)}
+    prep = prepare(blade, **opts)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
 
@@ -174,11 +188,12 @@ def cg_boundary(blade: Blade, stable_cg: float, unstable_cg: float, *, band_kt: 
             return unstable_within(sweep_at(prep, float(chord_percent_to_cg_offset(pct, blade.elastic_axis))), band_kt)
 
         lo, hi = float(stable_cg), float(unstable_cg)
-        at_lo, at_hi = flutters(lo), flutters(hi)
-        if at_lo or not at_hi:
-            word = {True: "unstable", False: "stable"}
-            raise ValueError(f"cg_boundary needs a stable CG and an unstable one within 0–{band_kt:g} kt; "
-                             f"got {lo:g}% ({word[at_lo]}) and {hi:g}% ({word[at_hi]})")
+        if not bracket_checked:
+            at_lo, at_hi = flutters(lo), flutters(hi)
+            if at_lo or not at_hi:
+                word = {True: "unstable", False: "stable"}
+                raise ValueError(f"cg_boundary needs a stable CG and an unstable one within 0–{band_kt:g} kt; "
+                                 f"got {lo:g}% ({word[at_lo]}) and {hi:g}% ({word[at_hi]})")
         while abs(hi - lo) > tolerance:
             mid = 0.5 * (lo + hi)
             if flutters(mid):
@@ -186,3 +201,28 @@ def cg_boundary(blade: Blade, stable_cg: float, unstable_cg: float, *, band_kt: 
             else:
                 lo = mid
     return 0.5 * (lo + hi)
+
+
+#: How far past the band a band-limited sweep runs (a crossing at the band's edge is still bracketed).
+BAND_MARGIN = 1.05
+
+
+def band_limited(speed_range_ft_s, points, band_kt: float) -> dict:
+    """Sweep options that stop at ``BAND_MARGIN`` × the band with the full range's speed step.
+
+    Parameters
+    ----------
+    speed_range_ft_s : (float, float)
+        The full sweep's forward speeds, ft/s.
+    points : int or None
+        Its number of speeds (None: the p-k default).
+    band_kt : float
+        Forward speed band, kt.
+    """
+    lo, hi = (float(v) for v in speed_range_ft_s)
+    top = BAND_MARGIN * band_kt * KNOT / FT
+    if top >= hi:
+        return {}
+    n = PK_POINTS if points is None else int(points)
+    step = (hi - lo) / (n - 1)
+    return {"speed_range_ft_s": (lo, top), "points": max(3, int(np.ceil((top - lo) / step)) + 1)}
