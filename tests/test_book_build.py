@@ -7,6 +7,7 @@ paths check that a broken input never replaces a published site.
 from __future__ import annotations
 
 import importlib.util
+import json
 import shutil
 import sys
 from pathlib import Path
@@ -289,3 +290,71 @@ def test_second_blade_lands_in_its_own_folder(tmp_path):
         assert (out / f"{doc}.html").is_file(), doc
     assert f"open file://{out / 'index.html'}" in proc.stdout
     assert (tree_state(default_book), tree_state(default_kept)) == before
+
+
+_TINY = '''---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+
+# {name}
+
+```{{code-cell}} ipython3
+:tags: [parameters]
+
+blade = "x.yaml"
+output_dir = "."
+```
+
+```{{code-cell}} ipython3
+from pathlib import Path
+(Path(output_dir) / "{file}").write_text("{name}")
+```
+'''
+
+
+def _tiny_book(tmp_path: Path, files: dict) -> Path:
+    book = tmp_path / "tiny"
+    book.mkdir()
+    (book / "_config.yml").write_text("title: tiny\n")
+    (book / "_toc.yml").write_text(yaml.safe_dump(
+        {"format": "jb-book", "root": next(iter(files)), "chapters": [{"file": n} for n in list(files)[1:]]}))
+    for name, file in files.items():
+        (book / f"{name}.md").write_text(_TINY.format(name=name, file=file))
+    (book / "study.yaml").write_text("{}\n")
+    return book
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_chapters_run_side_by_side_and_keep_their_files(tmp_path, jobs):
+    """--jobs N: every chapter's files land in the build tree and the manifest, whatever N."""
+    require_default_blade()
+    book = _tiny_book(tmp_path, {"a": "a.csv", "b": "b.csv", "c": "c.csv"})
+    executed = tmp_path / "executed"
+    proc = run_build("--book-dir", book, "--blade", DEFAULT_BLADE, "--study", book / "study.yaml", "--no-html",
+                     "--executed-dir", executed, "--jobs", jobs)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert f"| {jobs} chapter(s) at a time" in proc.stdout
+    manifest = json.loads((executed / "manifest.json").read_text())
+    assert list(manifest["chapters"]) == ["a", "b", "c"]  # the book's order, whatever finished first
+    for name in "abc":
+        assert manifest["chapters"][name]["files"] == [f"{name}.csv"]
+        assert (executed / f"{name}.csv").read_text() == name
+        assert (executed / f"{name}.ipynb").is_file()
+
+
+def test_two_chapters_writing_one_file_is_an_error(tmp_path):
+    require_default_blade()
+    book = _tiny_book(tmp_path, {"a": "same.csv", "b": "same.csv"})
+    proc = run_build("--book-dir", book, "--blade", DEFAULT_BLADE, "--study", book / "study.yaml", "--no-html",
+                     "--executed-dir", tmp_path / "executed", "--jobs", "2")
+    assert proc.returncode == 1
+    (line,) = error_lines(proc)
+    assert "wrote same.csv, which chapter '" in line and "also has" in line
+    assert not (tmp_path / "executed").exists()  # nothing kept from a failed build

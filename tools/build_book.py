@@ -3,12 +3,12 @@
 
     python tools/build_book.py --blade parameters/uh60a.yaml \
         [--study parameters/studies/default.yaml] [--out DIR] \
-        [--chapter NAME] [--timeout S] [--book-dir DIR]
+        [--chapter NAME] [--timeout S] [--jobs N] [--book-dir DIR]
 
 Pipeline: every notebook chapter listed in ``<book-dir>/_toc.yml`` is read with
 jupytext, checked against its ``parameters`` cell, executed with papermill
-(kernel ``python3``, cwd = the chapter's folder in the build tree) into a fresh
-temporary build folder, then ``jupyter-book build -n -W --keep-going`` turns that
+(kernel ``python3``, in a folder of its own whose files then move into the build
+tree; ``--jobs`` chapters at a time) into a fresh temporary build folder, then ``jupyter-book build -n -W --keep-going`` turns that
 folder into HTML (with Jupyter Book's own execution off).  Only when everything
 succeeded is the new HTML swapped into the output folder; on any failure the
 previous site is left exactly as it was.
@@ -27,7 +27,9 @@ Exit codes: 0 success, 1 a chapter or the Sphinx build failed, 2 bad input
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import hashlib
+import multiprocessing
 import json
 import os
 import shutil
@@ -214,8 +216,10 @@ class Chapter:
         self.source = source
         self.ipynb = build_root / f"{name}.ipynb"  # executed notebook, read by Sphinx
         self.staged = staging / f"{name}.ipynb"  # unexecuted input for papermill
-        self.ipc = staging / "kernel-ipc"  # kernel sockets (short path: unix sockets max ~107 chars)
-        self.cwd = self.ipynb.parent
+        # kernel sockets, one prefix per chapter (kernels run side by side); short: unix sockets max ~107 chars
+        self.ipc = staging / ("k" + hashlib.sha1(name.encode()).hexdigest()[:8])
+        self.cwd = staging / "run" / name  # the kernel's folder: output_dir "." writes here, nothing else does
+        self.build_root = build_root
         self.declared: dict = {}
         self.params_cell = -1
         self.params: dict = {}
@@ -281,6 +285,9 @@ class Chapter:
         from papermill.exceptions import PapermillExecutionError
 
         self.ipynb.parent.mkdir(parents=True, exist_ok=True)
+        if self.cwd.exists():
+            shutil.rmtree(self.cwd)
+        self.cwd.mkdir(parents=True)
         try:
             papermill.execute_notebook(
                 str(self.staged),
@@ -312,6 +319,25 @@ class Chapter:
             raise BuildError(f"chapter '{self.name}' failed: {type(exc).__name__}: {_one_line(exc)}", 1) from None
         self._present_parameters()
 
+    def written(self) -> list[str]:
+        """The files the chapter wrote (paths relative to its folder)."""
+        return sorted(f.relative_to(self.cwd).as_posix() for f in self.cwd.rglob("*") if f.is_file())
+
+    def move_outputs(self, owners: dict[str, str]) -> list[str]:
+        """Move the chapter's files into the build tree; a name another chapter (or the book) has is an error."""
+        files = self.written()
+        for rel in files:
+            if rel in owners or (self.build_root / rel).exists():
+                other = owners.get(rel, "the book's sources")
+                raise BuildError(f"chapter '{self.name}' wrote {rel}, which {other} also has: "
+                                 "give the file another name", 1)
+        for rel in files:
+            dest = self.build_root / rel
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.move(str(self.cwd / rel), str(dest))
+            owners[rel] = f"chapter '{self.name}'"
+        return files
+
     def _present_parameters(self) -> None:
         """Show the reader one parameters cell: the values this build used.
 
@@ -335,21 +361,62 @@ class Chapter:
         nbformat.write(nb, str(self.ipynb))
 
 
+def _execute(ch: Chapter, timeout: float) -> tuple[float, str | None, int]:
+    """Run one chapter (in a worker process): seconds, and the one-line error and exit code if it failed."""
+    t0 = time.monotonic()
+    try:
+        ch.execute(timeout)
+    except BuildError as exc:
+        return time.monotonic() - t0, str(exc), exc.code
+    return time.monotonic() - t0, None, 0
+
+
+def default_jobs() -> int:
+    """Chapters executed at a time by default: one per core (each kernel is single-threaded)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def execute_chapters(pending: list, jobs: int, timeout: float, total: int):
+    """Execute ``pending`` [(index, Chapter)] ``jobs`` at a time; yield (index, Chapter, seconds, error, code)
+    as each finishes. After a failure no further chapter starts; the running ones finish."""
+    if jobs <= 1 or len(pending) <= 1:
+        for i, ch in pending:
+            log(f"[{i}/{total}] {ch.name}: executing ...")
+            yield (i, ch, *_execute(ch, timeout))
+        return
+    ctx = multiprocessing.get_context("fork")
+    queue = list(pending)
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+        running = {}
+        failed = False
+
+        def start():
+            i, ch = queue.pop(0)
+            log(f"[{i}/{total}] {ch.name}: executing ...")
+            running[pool.submit(_execute, ch, timeout)] = (i, ch)
+
+        while queue and len(running) < jobs:
+            start()
+        while running:
+            done, _ = concurrent.futures.wait(running, return_when=concurrent.futures.FIRST_COMPLETED)
+            for fut in done:
+                i, ch = running.pop(fut)
+                try:
+                    result = fut.result()
+                except Exception as exc:  # noqa: BLE001 - a worker that died
+                    result = (0.0, f"chapter '{ch.name}' failed: {type(exc).__name__}: {_one_line(exc)}", 1)
+                failed = failed or result[1] is not None
+                yield (i, ch, *result)
+            while queue and not failed and len(running) < jobs:
+                start()
+
+
 def _one_line(exc: BaseException) -> str:
     text = " ".join(str(exc).split())
     return text[:300] if text else type(exc).__name__
-
-
-def _snapshot(root: Path) -> dict[str, tuple[int, int]]:
-    snap = {}
-    for path in root.rglob("*"):
-        rel = path.relative_to(root)
-        if rel.parts and rel.parts[0] in SKIP_NAMES:
-            continue
-        if path.is_file():
-            st = path.stat()
-            snap[rel.as_posix()] = (st.st_mtime_ns, st.st_size)
-    return snap
 
 
 # ---------------------------------------------------------------------- building
@@ -425,6 +492,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     )
     ap.add_argument("--chapter", metavar="NAME", help="re-execute only this chapter, re-using the others' kept notebooks")
     ap.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT, help="per-cell execution timeout in seconds")
+    ap.add_argument("--jobs", type=int, default=default_jobs(),
+                    help="chapters executed at a time (default: one per core, %(default)s here)")
     ap.add_argument("--book-dir", type=Path, default=DEFAULT_BOOK, help="book sources (default: %(default)s)")
     ap.add_argument("--executed-dir", type=Path, help="where executed notebooks are kept (default: build/executed/<tag>)")
     ap.add_argument("--no-html", action="store_true", help="execute the chapters only (into the executed folder)")
@@ -505,8 +574,8 @@ def build(args: argparse.Namespace) -> int:
             ch.set_params(common, per_chapter.get(ch.name, {}), blade)
 
         manifest_path = kept / "manifest.json"
-        manifest: dict = {}
-        if chapter_arg is not None and manifest_path.is_file():
+        manifest: dict = {}  # the last build's: chapters to re-use (--chapter) and their times (the order)
+        if manifest_path.is_file():
             try:
                 manifest = json.loads(manifest_path.read_text())
             except ValueError:
@@ -514,7 +583,8 @@ def build(args: argparse.Namespace) -> int:
         blade_hash = sha256(blade)
         new_manifest: dict = {"chapters": {}}
 
-        log(f"book {book_dir} | blade {blade} | study {study}")
+        log(f"book {book_dir} | blade {blade} | study {study} | {args.jobs} chapter(s) at a time")
+        pending = []
         for i, ch in enumerate(chapters, 1):
             record = {
                 "source_sha256": sha256(ch.source),
@@ -539,25 +609,34 @@ def build(args: argparse.Namespace) -> int:
                 new_manifest["chapters"][ch.name] = record
                 log(f"[{i}/{len(chapters)}] {ch.name}: re-using {kept / (ch.name + '.ipynb')}")
                 continue
-            log(f"[{i}/{len(chapters)}] {ch.name}: executing ...")
-            before = _snapshot(src)
-            t0 = time.monotonic()
-            try:
-                ch.execute(args.timeout)
-            except BuildError:
-                if ch.ipynb.is_file():
-                    failed = kept.parent / f"{kept.name}.failed" / f"{ch.name}.ipynb"
-                    failed.parent.mkdir(parents=True, exist_ok=True)
-                    shutil.copy2(ch.ipynb, failed)
-                    log(f"note: the partly executed notebook is kept at {failed}")
-                raise
-            seconds = time.monotonic() - t0
-            after = _snapshot(src)
-            own = ch.ipynb.relative_to(src).as_posix()
-            record["files"] = sorted(f for f, st in after.items() if f != own and before.get(f) != st)
+            pending.append((i, ch, record, old))
+
+        # Longest first (by the last build's times, where known), so the slowest chapter does not start last.
+        order = sorted(pending, key=lambda t: -float((t[3] or {}).get("seconds") or 0.0))
+        records = {ch.name: record for _, ch, record, _ in pending}
+        owners = {rel: f"chapter '{name}'" for name, rec in new_manifest["chapters"].items()
+                  for rel in rec.get("files", [])}
+        failures = []
+        for i, ch, seconds, error, code in execute_chapters([(i, ch) for i, ch, _, _ in order], args.jobs,
+                                                             args.timeout, len(chapters)):
+            if error is not None:
+                failures.append((i, ch, error, code))
+                log(f"[{i}/{len(chapters)}] {ch.name}: failed after {seconds:.1f} s")
+                continue
+            record = records[ch.name]
+            record["files"] = ch.move_outputs(owners)
             record["seconds"] = round(seconds, 1)
             new_manifest["chapters"][ch.name] = record
             log(f"[{i}/{len(chapters)}] {ch.name}: done in {seconds:.1f} s")
+        if failures:
+            i, ch, error, code = min(failures, key=lambda t: t[0])  # the first in the book's order
+            if ch.ipynb.is_file():
+                failed = kept.parent / f"{kept.name}.failed" / f"{ch.name}.ipynb"
+                failed.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(ch.ipynb, failed)
+                log(f"note: the partly executed notebook is kept at {failed}")
+            raise BuildError(error, code)
+        new_manifest["chapters"] = {ch.name: new_manifest["chapters"][ch.name] for ch in chapters}
 
         # Keep the executed tree (notebooks + the files the chapters wrote).
         kept_tmp = tmp_root / "kept"
