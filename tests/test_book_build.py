@@ -247,51 +247,6 @@ def test_bad_blade_file_reports_kernel_message(built_site, tmp_path):
     assert tree_state(site) == before
 
 
-def test_chapter_rerun_reuses_other_chapters(tmp_path):
-    """--chapter re-executes one chapter and re-uses the others' kept notebooks."""
-    require_default_blade()
-    book = _copy_book(tmp_path)
-    first = notebook_chapters(book)[0]
-    src = bb.source_of(book, first)
-    shutil.copy2(src, book / f"zz_copy{src.suffix}")
-    toc = yaml.safe_load((book / "_toc.yml").read_text())
-    toc.setdefault("chapters", []).append({"file": "zz_copy"})
-    (book / "_toc.yml").write_text(yaml.safe_dump(toc, sort_keys=False))
-    study = tmp_path / "study.yaml"
-    study.write_text(SMOKE_STUDY.read_text())
-    executed = tmp_path / "executed"
-    common = ("--book-dir", book, "--blade", DEFAULT_BLADE, "--study", study, "--no-html", "--executed-dir", executed)
-
-    proc = run_build(*common)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    kept_first = (executed / f"{first}.ipynb").read_bytes()
-    proc = run_build(*common, "--chapter", "zz_copy")
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert f"{first}: re-using" in proc.stdout
-    assert "zz_copy: executing" in proc.stdout
-    assert (executed / f"{first}.ipynb").read_bytes() == kept_first
-    proc = run_build(*common, "--chapter", "no_such_chapter")
-    assert proc.returncode == 2 and "'no_such_chapter' is not a notebook chapter" in proc.stderr
-
-
-def test_second_blade_lands_in_its_own_folder(tmp_path):
-    """(f) another blade file builds into build/books/<stem>/html; the default book is untouched."""
-    si_blade = REPO / "parameters" / "uh60a_si.yaml"
-    if not si_blade.is_file():
-        pytest.skip("parameters/uh60a_si.yaml does not exist yet")
-    default_book = REPO / "book" / "_build"
-    default_kept = REPO / "build" / "executed" / DEFAULT_BLADE.stem
-    before = tree_state(default_book), tree_state(default_kept)
-    proc = run_build("--blade", si_blade, "--study", SMOKE_STUDY)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    out = REPO / "build" / "books" / "uh60a_si" / "html"
-    assert (out / "index.html").is_file()
-    for doc in toc_docs():
-        assert (out / f"{doc}.html").is_file(), doc
-    assert f"open file://{out / 'index.html'}" in proc.stdout
-    assert (tree_state(default_book), tree_state(default_kept)) == before
-
-
 _TINY = '''---
 jupytext:
   text_representation:
@@ -329,6 +284,46 @@ def _tiny_book(tmp_path: Path, files: dict) -> Path:
         (book / f"{name}.md").write_text(_TINY.format(name=name, file=file))
     (book / "study.yaml").write_text("{}\n")
     return book
+
+
+def test_chapter_rerun_reuses_other_chapters(tmp_path):
+    """--chapter re-executes one chapter and re-uses the others' kept notebooks and files."""
+    require_default_blade()
+    book = _tiny_book(tmp_path, {"a": "a.csv", "b": "b.csv", "zz_copy": "zz.csv"})
+    executed = tmp_path / "executed"
+    common = ("--book-dir", book, "--blade", DEFAULT_BLADE, "--study", book / "study.yaml", "--no-html",
+              "--executed-dir", executed)
+
+    proc = run_build(*common)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    kept_first = (executed / "a.ipynb").read_bytes()
+    proc = run_build(*common, "--chapter", "zz_copy")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "a: re-using" in proc.stdout and "b: re-using" in proc.stdout
+    assert "zz_copy: executing" in proc.stdout
+    assert (executed / "a.ipynb").read_bytes() == kept_first
+    assert (executed / "a.csv").read_text() == "a"  # the re-used chapter's files are kept too
+    manifest = json.loads((executed / "manifest.json").read_text())
+    assert manifest["chapters"]["a"]["files"] == ["a.csv"]
+    proc = run_build(*common, "--chapter", "no_such_chapter")
+    assert proc.returncode == 2 and "'no_such_chapter' is not a notebook chapter" in proc.stderr
+
+def test_second_blade_lands_in_its_own_folder(tmp_path):
+    """(f) another blade file builds into build/books/<stem>/html; the default book is untouched."""
+    si_blade = REPO / "parameters" / "uh60a_si.yaml"
+    if not si_blade.is_file():
+        pytest.skip("parameters/uh60a_si.yaml does not exist yet")
+    default_book = REPO / "book" / "_build"
+    default_kept = REPO / "build" / "executed" / DEFAULT_BLADE.stem
+    before = tree_state(default_book), tree_state(default_kept)
+    proc = run_build("--blade", si_blade, "--study", SMOKE_STUDY)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    out = REPO / "build" / "books" / "uh60a_si" / "html"
+    assert (out / "index.html").is_file()
+    for doc in toc_docs():
+        assert (out / f"{doc}.html").is_file(), doc
+    assert f"open file://{out / 'index.html'}" in proc.stdout
+    assert (tree_state(default_book), tree_state(default_kept)) == before
 
 
 @pytest.mark.parametrize("jobs", ["1", "2"])
