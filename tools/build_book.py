@@ -300,6 +300,9 @@ class Chapter:
                 log_output=False,
                 request_save_on_cell_execute=True,
                 config=self._kernel_config(),
+                # jupyter_client interrupts every kernel before shutting it down; a kernel caught handling a
+                # message then logs "KeyboardInterrupt caught in kernel" as an ERROR though nothing failed
+                extra_arguments=["--IPKernelApp.log_level=CRITICAL"],
             )
         except PapermillExecutionError as exc:
             evalue = " ".join(str(exc.evalue or "").split())
