@@ -59,6 +59,12 @@ def test_flutter_cell_and_cg_table():
     assert lines[0] == "| analysis | 60% | 75% |" and lines[2].startswith("| a | 200.0 kt") and "—" in lines[3]
     with pytest.raises(ValueError, match="other CG positions"):
         report.cg_table({"a": study((60, 1.0)), "b": study((65, 1.0))})
+    by_cg = report.cg_table({"a": study((60, 200.0), (75, None)), "b": study((60, None), (75, 150.0))},
+                            compact=True, by_cg=True).splitlines()
+    assert by_cg[0] == "| CG | a | b |" and by_cg[1] == "|---|---|---|"
+    assert by_cg[2] == "| 60% | 200.0 kt (F1) | — |" and by_cg[3] == "| 75% | — | 150.0 kt (F1) |"
+    with pytest.raises(ValueError, match="other CG positions"):
+        report.cg_table({"a": study((60, 1.0)), "b": study((65, 1.0))}, by_cg=True)
 
 
 def test_band_entry_and_crossing_cg():
@@ -100,6 +106,10 @@ def test_unstable_range_and_energy_table():
                                  FakeSweep(70, point(90.0))])
     assert report.unstable_range(st) == (30, 45)
     assert report.unstable_range(study((25, None), (70, 90.0))) is None
+    low = "unstable at the lowest speed"
+    gap = SimpleNamespace(sweeps=[FakeSweep(30, point(0.6, kind=low)), FakeSweep(40, point(0.6, kind=low)),
+                                  FakeSweep(50), FakeSweep(60, point(0.6, kind=low))])
+    assert report.unstable_range(gap) == (30, 40)  # the first unbroken run, not 30…60 across the stable 50%
     bal = EnergyBalance(1 + 30j, ("f0", "F1"), np.array([[-14.0, 27.0], [0.0, 0.5]]), 13.5)
     table = report.energy_table(bal, {"f0": 0.9, "F1": 0.1}, {"f0": 0.8, "F1": 0.2})
     assert "| f0–F1 | +27 |" in table and "| f0 | -14 | 85.0% |" in table and "**+13.5**" in table

@@ -67,15 +67,23 @@ def methods_agree(a, b) -> bool:
     return not points_differ(a, b)
 
 
-def cg_table(studies: dict, label: str = "analysis", compact: bool = False) -> str:
-    """A GFM table: one row per named CG study, one column per CG (they must share the CGs); ``compact`` cells
-    as :func:`flutter_cell`'s."""
+def cg_table(studies: dict, label: str = "analysis", compact: bool = False, by_cg: bool = False) -> str:
+    """A GFM table of named CG studies (they must share the CGs), cells as :func:`flutter_cell`'s
+    (``compact``): one row per study and one column per CG, or (``by_cg``) one row per CG and one
+    column per study, which stays narrow for many CGs."""
     first = next(iter(studies.values()))
     cgs = [s.cg_chord_percent for s in first.sweeps]
-    lines = [f"| {label} | " + " | ".join(f"{c:.4g}%" for c in cgs) + " |", "|" + "---|" * (len(cgs) + 1)]
     for name, st in studies.items():
         if [s.cg_chord_percent for s in st.sweeps] != cgs:
             raise ValueError(f"study {name!r} has other CG positions than {next(iter(studies))!r}")
+    if by_cg:
+        lines = ["| CG | " + " | ".join(studies) + " |", "|" + "---|" * (len(studies) + 1)]
+        for j, c in enumerate(cgs):
+            lines.append(f"| {c:.4g}% | " + " | ".join(flutter_cell(st.sweeps[j], compact=compact)
+                                                    for st in studies.values()) + " |")
+        return "\n".join(lines)
+    lines = [f"| {label} | " + " | ".join(f"{c:.4g}%" for c in cgs) + " |", "|" + "---|" * (len(cgs) + 1)]
+    for name, st in studies.items():
         lines.append(f"| {name} | " + " | ".join(flutter_cell(s, compact=compact) for s in st.sweeps) + " |")
     return "\n".join(lines)
 
@@ -158,9 +166,16 @@ def boundary_change(before, after, tolerance: float = 0.0) -> str:
 
 
 def unstable_range(study, kind: str = "unstable at the lowest speed"):
-    """(first, last) CG (% chord) of a CG study whose first flutter point is of ``kind`` (None if none)."""
-    cgs = [s.cg_chord_percent for s in study.sweeps if s.first_flutter() is not None and s.first_flutter().kind == kind]
-    return (min(cgs), max(cgs)) if cgs else None
+    """(first, last) CG (% chord) of the first unbroken run of a CG study's positions (in its order) whose
+    first flutter point is of ``kind``; None if there is none. A later run is not joined to it."""
+    hits = [s.first_flutter() is not None and s.first_flutter().kind == kind for s in study.sweeps]
+    if not any(hits):
+        return None
+    i = hits.index(True)
+    j = i
+    while j + 1 < len(hits) and hits[j + 1]:
+        j += 1
+    return study.sweeps[i].cg_chord_percent, study.sweeps[j].cg_chord_percent
 
 
 def energy_table(balance, kinetic: dict, strain: dict, count: int = 5) -> str:
