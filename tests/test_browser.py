@@ -191,3 +191,47 @@ def test_search_finds_a_chapter(browser, server):
     assert any(urlparse(h).path.split("/")[-1] in pages for h in hrefs), hrefs
     problems.check("search")
     page.close()
+
+
+_VISIBLE_SEARCH = ("Array.from(document.querySelectorAll('.search-button-field, .search-button'))"
+                   ".filter(e => e.offsetParent !== null).length")
+
+
+def test_phone_navigation_opens_both_sidebars(browser, server):
+    """At 390 px the chapter list and the page contents open from the visible toggles (both themes wire only
+    the first, hidden toggle of each kind; book/_static/sidebar-toggles.js forwards the clicks)."""
+    page = browser.new_page(viewport={"width": 390, "height": 844})
+    problems = PageProblems(page)
+    page.goto(urljoin(server, f"{toc_docs()[1]}.html"), wait_until="networkidle")
+    assert page.evaluate(_VISIBLE_SEARCH) == 1, "one search control on a phone"
+    primary = page.locator(".primary-toggle:visible")
+    assert primary.count() == 1
+    assert page.locator("#pst-primary-sidebar-modal a.reference.internal:visible").count() == 0
+    primary.click()
+    page.wait_for_function("document.getElementById('pst-primary-sidebar-modal').open", timeout=5000)
+    links = page.locator("#pst-primary-sidebar-modal a.reference.internal:visible")
+    assert links.count() >= len(toc_docs()), "the chapter list is shown"
+    page.keyboard.press("Escape")
+    page.wait_for_function("!document.getElementById('pst-primary-sidebar-modal').open", timeout=5000)
+    page.locator(".secondary-toggle:visible").click()
+    page.wait_for_function("document.getElementById('pst-secondary-sidebar-modal').open", timeout=5000)
+    assert page.locator("#pst-secondary-sidebar-modal a:visible").count() > 0, "the page's contents are shown"
+    problems.check("phone navigation")
+    page.close()
+
+
+def test_desktop_toggle_collapses_the_chapter_list(browser, server):
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    problems = PageProblems(page)
+    page.goto(urljoin(server, f"{toc_docs()[1]}.html"), wait_until="networkidle")
+    assert page.evaluate(_VISIBLE_SEARCH) == 1, "one search box on a desktop"
+    sidebar = page.locator("#pst-primary-sidebar")
+    assert sidebar.is_visible()
+    shown = "(() => { const r = document.getElementById('pst-primary-sidebar').getBoundingClientRect(); return r.right > 0 })()"
+    page.locator(".primary-toggle:visible").click()
+    page.wait_for_function(f"!{shown}", timeout=5000)  # slid out of view
+    assert not sidebar.is_visible()
+    page.locator(".primary-toggle:visible").click()
+    page.wait_for_function(shown, timeout=5000)
+    problems.check("desktop navigation")
+    page.close()
