@@ -235,3 +235,36 @@ def test_desktop_toggle_collapses_the_chapter_list(browser, server):
     page.wait_for_function(shown, timeout=5000)
     problems.check("desktop navigation")
     page.close()
+
+
+_OVERFLOW = """() => {
+  const W = document.documentElement.clientWidth, out = [];
+  const inScrollBox = (e) => {
+    for (let p = e.parentElement; p && p !== document.body; p = p.parentElement) {
+      const o = getComputedStyle(p).overflowX;
+      if (o === "auto" || o === "scroll") return true;
+      if (o === "hidden" || o === "clip") return false;
+    }
+    return false;
+  };
+  for (const e of document.querySelectorAll(
+      'main mjx-container[display="true"] > mjx-math, main table, main img, main pre')) {
+    const r = e.getBoundingClientRect(), box = e.parentElement.getBoundingClientRect();
+    if (r.width > 0 && (r.right > W + 1 || r.right > box.right + 1) && !inScrollBox(e))
+      out.push(e.tagName + " " + (e.textContent || e.getAttribute("src") || "").trim().slice(0, 40));
+  }
+  return {pageWidth: document.documentElement.scrollWidth, width: W, cut: out};
+}"""
+
+
+@pytest.mark.parametrize("doc", toc_docs())
+def test_phone_page_fits_and_wide_content_scrolls(browser, server, doc):
+    """At 390 px no page scrolls sideways, and every equation, table, figure or code block wider than the
+    column scrolls inside its own box instead of being cut off."""
+    page = browser.new_page(viewport={"width": 390, "height": 844})
+    page.goto(urljoin(server, f"{doc}.html"), wait_until="networkidle")
+    _check_content(page, doc)  # math typeset: its final widths
+    found = page.evaluate(_OVERFLOW)
+    assert found["pageWidth"] <= found["width"], f"{doc}: the page is {found['pageWidth']} px wide at 390 px"
+    assert not found["cut"], f"{doc}: cut off at 390 px: {found['cut']}"
+    page.close()
