@@ -1,6 +1,7 @@
 """Blade files: units, the standard atmosphere, and one-line errors for bad input."""
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import yaml
@@ -122,3 +123,19 @@ def test_corrected_refuses_unrealizable_blade_thesis_warns(tmp_path):
         sweep(blade, fidelity="thesis", points=5)
     proc = subprocess.run([sys.executable, "-m", "rotorflutter", "sweep", str(path)], capture_output=True, text=True)
     assert proc.returncode == 2 and proc.stderr.count("\n") == 1 and "pitch_inertia" in proc.stderr
+
+
+def test_find_blade_file_from_any_folder(tmp_path, monkeypatch):
+    """A path relative to the checkout is found from any working directory; one that exists as given wins."""
+    from rotorflutter import find_blade_file
+
+    monkeypatch.chdir(tmp_path)
+    found = find_blade_file("parameters/uh60a.yaml")
+    assert found.is_absolute() and found.is_file() and found.parts[-2:] == ("parameters", "uh60a.yaml")
+    assert load_blade(found).name
+    (tmp_path / "parameters").mkdir()
+    (tmp_path / "parameters" / "uh60a.yaml").write_text("x")
+    assert find_blade_file("parameters/uh60a.yaml") == Path("parameters/uh60a.yaml")  # the user's own file
+    assert find_blade_file("no/such.yaml") == Path("no/such.yaml")  # load_blade reports it
+    with pytest.raises(BladeFileError, match="no/such.yaml: file not found"):
+        load_blade(find_blade_file("no/such.yaml"))

@@ -207,6 +207,41 @@ def test_failing_chapter_names_cell_and_keeps_site(built_site, tmp_path):
     assert tree_state(site) == before
 
 
+def test_every_chapter_links_its_files_source_and_notebook(built_site):
+    """Each chapter page ends with download links to the files it wrote, its source and its notebook."""
+    import re
+
+    executed = built_site.html.parent / "executed"
+    manifest = json.loads((executed / "manifest.json").read_text()) if executed.is_dir() else None
+    for name in notebook_chapters():
+        page = (built_site.html / f"{name}.html").read_text()
+        assert "Downloads of this chapter" in page, name
+        hrefs = re.findall(r'href="(_downloads/[^"]+)"', page)
+        for href in hrefs:
+            assert (built_site.html / href).is_file(), f"{name}: {href} missing"
+        got = {h.rsplit("/", 1)[-1] for h in hrefs}
+        source = bb.source_of(BOOK, name).name
+        assert {source, f"{name}.ipynb"} <= got, f"{name}: {got}"
+        if manifest is not None:
+            wrote = {Path(f).name for f in manifest["chapters"][name].get("files", [])}
+            assert wrote <= got, f"{name}: files without a link: {wrote - got}"
+
+
+def test_downloaded_notebook_runs_from_any_folder(built_site, tmp_path):
+    """The .ipynb a reader downloads from a chapter page (its parameters name the blade file relative to the
+    checkout) re-runs in a folder outside the checkout."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(built_site.html / "_sources" / "theodorsen.ipynb", as_version=4)
+    assert any('blade = "parameters/uh60a.yaml"' in c.source for c in nb.cells if c.cell_type == "code")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(elsewhere)}}).execute()
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.output_type == "error"]
+    assert not errors, f"{errors[0]['ename']}: {errors[0]['evalue']}"
+    assert (elsewhere / "theodorsen.csv").is_file()  # its output_dir "." is the folder it ran in
+
+
 def test_bad_blade_file_reports_kernel_message(built_site, tmp_path):
     """(e) a blade file the kernel rejects: its one-line message, exit 2, site untouched."""
     rotorflutter = pytest.importorskip("rotorflutter")

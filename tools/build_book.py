@@ -438,6 +438,33 @@ def copy_sources(book_dir: Path, dest: Path, notebook_sources: set[Path]) -> Non
     shutil.copytree(book_dir, dest, ignore=ignore, symlinks=False)
 
 
+#: Where each chapter's own source is copied in the build tree, for its download link (not a page).
+SOURCES_FOR_DOWNLOAD = "_chapter_sources"
+
+
+def add_downloads(ch: Chapter, files: list[str]) -> None:
+    """End the chapter's page with download links: the files it wrote, its source and the executed notebook.
+
+    Only the build tree's copy changes (the kept executed notebook stays as papermill wrote it).
+    """
+    import nbformat
+
+    dest = ch.build_root / SOURCES_FOR_DOWNLOAD / ch.source.name
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(ch.source, dest)
+    links = [f"{{download}}`{Path(f).name} <{f}>`" for f in files]
+    text = ("Downloads of this chapter: "
+            + (f"the files it wrote, {', '.join(links)}; " if links else "")
+            + f"its source, {{download}}`{ch.source.name} <{SOURCES_FOR_DOWNLOAD}/{ch.source.name}>`; "
+            + f"the executed notebook, {{download}}`{ch.name}.ipynb <{ch.name}.ipynb>` (it re-runs from any "
+            + "folder where the `rotorflutter` kernel is installed).")
+    nb = nbformat.read(str(ch.ipynb), as_version=4)
+    cell = nbformat.v4.new_markdown_cell(text)
+    cell.metadata["tags"] = ["downloads"]
+    nb.cells.append(cell)
+    nbformat.write(nb, str(ch.ipynb))
+
+
 def run_sphinx(src: Path, log_path: Path) -> Path:
     jb = Path(sys.executable).parent / "jupyter-book"
     cmd = [str(jb) if jb.exists() else "jupyter-book", "build", str(src), "-n", "-W", "--keep-going"]
@@ -651,6 +678,8 @@ def build(args: argparse.Namespace) -> int:
             log(f"executed notebooks in {kept} ({time.monotonic() - t_start:.0f} s)")
             return 0
 
+        for ch in chapters:
+            add_downloads(ch, new_manifest["chapters"][ch.name].get("files", []))
         log("building HTML with jupyter-book ...")
         (BUILD / "logs").mkdir(parents=True, exist_ok=True)
         sphinx_log = BUILD / "logs" / f"sphinx-{tag}.log"

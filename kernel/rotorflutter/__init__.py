@@ -22,7 +22,7 @@ if "NUMBA_CACHE_DIR" not in _os.environ:  # numba reads it at import: a writable
 
 from .analysis import Defects, Physics, parse_modes  # noqa: E402
 from .blade import Blade  # noqa: E402
-from .bladefile import load_blade, parse_blade  # noqa: E402
+from .bladefile import find_blade_file, load_blade, parse_blade  # noqa: E402
 from .errors import BladeFileError, UnrealizableSectionError  # noqa: E402
 from .structure.modes import beam_roots, build_modes, southwell_coefficients  # noqa: E402
 from .results import CGStudyResult, FlutterPoint, OverspeedComparison, SweepResult, TypicalSectionFlutter  # noqa: E402
@@ -40,6 +40,6 @@ __all__ = [
     "CompressibilityLimitWarning", "Physics", "FlutterPoint", "OverspeedComparison", "SweepResult",
     "TypicalSectionFlutter", "UnrealizableSectionError", "UnrealizableSectionWarning", "beam_roots", "build_modes",
     "MODEL_STEPS", "cg_boundary", "cg_study", "control_stiffness_for", "model_ladder", "step_boundaries", "convergence_study", "fan_diagram", "lowest_torsion_frequency",
-    "root_energy_balance", "load_blade", "natural_frequencies", "overspeed_comparison", "parse_blade", "parse_modes", "reduced_frequencies", "southwell_coefficients",
+    "root_energy_balance", "find_blade_file", "load_blade", "natural_frequencies", "overspeed_comparison", "parse_blade", "parse_modes", "reduced_frequencies", "southwell_coefficients",
     "sweep", "theodorsen", "typical_section_flutter",
 ]

@@ -156,6 +156,30 @@ def parse_blade(data, path: str = "<blade>") -> Blade:
     )
 
 
+def find_blade_file(path) -> Path:
+    """The blade file ``path`` names: as given if it exists, else (a relative path) inside the project
+    checkout this kernel was installed from — so a chapter notebook downloaded from the book, whose
+    parameters name ``parameters/uh60a.yaml``, runs from any folder.
+
+    Parameters
+    ----------
+    path : str or Path
+        A blade file's path, absolute or relative to the working directory or the checkout.
+
+    Returns
+    -------
+    Path
+        The path to read; ``path`` itself when neither exists (:func:`load_blade` then reports it).
+    """
+    p = Path(path)
+    if p.exists() or p.is_absolute():
+        return p
+    checkout = Path(__file__).resolve().parents[2]  # kernel/rotorflutter/bladefile.py -> the checkout
+    if (checkout / "kernel" / "rotorflutter").is_dir() and (checkout / p).is_file():
+        return checkout / p
+    return p
+
+
 def load_blade(path) -> Blade:
     """Load and validate a blade file.
 
