@@ -388,3 +388,26 @@ def test_two_chapters_writing_one_file_is_an_error(tmp_path):
     (line,) = error_lines(proc)
     assert "wrote same.csv, which chapter '" in line and "also has" in line
     assert not (tmp_path / "executed").exists()  # nothing kept from a failed build
+
+
+@pytest.mark.parametrize("default, value, ok", [
+    ("75.0", 75, True), ("75.0", 75.5, True), ("75.0", [75.0], False), ("75.0", "75", False),
+    ("[65.0, 70.0]", [60, 62.5], True), ("[65.0, 70.0]", 75.0, False), ("[65.0, 70.0]", ["a"], False),
+    ("[65.0, 70.0]", [], True), ("300", 300, True), ("300", 300.0, False), ("True", False, True),
+    ("True", 1, False), ('"4+4"', "5+5", True), ('"4+4"', 5, False), ("None", [1, "x"], True),
+    ("rf.CORRECTED_MODES", 5, True), ('["3+3", "4+4"]', ["5+5"], True), ('["3+3", "4+4"]', [5], False),
+])
+def test_study_values_are_type_checked_against_the_parameters_cell(default, value, ok):
+    assert (bb.type_mismatch(value, default) is None) == ok
+
+
+def test_study_value_of_the_wrong_kind_is_one_line_before_anything_runs(tmp_path):
+    """A float where a chapter declares a list: a one-line error naming chapter and parameter, exit 2."""
+    require_default_blade()
+    study = tmp_path / "study.yaml"
+    study.write_text("audit: {cg_chord_percent: 75.0}\n")
+    proc = run_build("--blade", DEFAULT_BLADE, "--study", study, "--no-html", "--executed-dir", tmp_path / "ex")
+    assert proc.returncode == 2
+    (line,) = error_lines(proc)
+    assert line.startswith("error: chapter 'audit': parameter 'cg_chord_percent' must be a list of numbers")
+    assert "got 75.0" in line and "executing" not in proc.stdout

@@ -261,6 +261,10 @@ class Chapter:
             raise BuildError(f"chapter '{self.name}': parameter 'blade' is not declared in its parameters cell", 2)
         params = {k: v for k, v in common.items() if k in self.declared}
         params.update(own)
+        for key, value in params.items():
+            problem = type_mismatch(value, self.declared[key].get("default"))
+            if problem:
+                raise BuildError(f"chapter '{self.name}': parameter '{key}' {problem}", 2)
         params["blade"] = str(blade)
         if "output_dir" in self.declared:
             params["output_dir"] = "."
@@ -362,6 +366,47 @@ class Chapter:
         src = src.replace("# Parameters", "# Parameters of this build", 1)
         injected[0].source = src
         nbformat.write(nb, str(self.ipynb))
+
+
+def _kind(value) -> str | None:
+    """The kind of a parameter value a study may give: 'a number', 'a list of numbers', … (None: any)."""
+    if value is None:
+        return None
+    if isinstance(value, bool):
+        return "true or false"
+    if isinstance(value, (int, float)):
+        return "a whole number" if isinstance(value, int) else "a number"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, (list, tuple)):
+        kinds = {_kind(v) for v in value}
+        if kinds <= {"a whole number", "a number"} and kinds:
+            return "a list of numbers"
+        if kinds == {"a string"}:
+            return "a list of strings"
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return None
+
+
+def type_mismatch(value, default_source: str | None) -> str | None:
+    """Why a study's ``value`` does not fit a parameter whose default in the chapter is ``default_source``
+    (None when it fits, or when the default is not a literal or is None)."""
+    import ast
+
+    try:
+        default = ast.literal_eval(default_source) if default_source else None
+    except (ValueError, SyntaxError):
+        return None
+    want, got = _kind(default), _kind(value)
+    if want is None or got == want:
+        return None
+    if want == "a number" and got == "a whole number":
+        return None  # 5 where 5.0 is declared
+    if want.startswith("a list") and isinstance(value, (list, tuple)) and (not value or want == "a list"):
+        return None  # an empty list, or any list where the default mixes kinds
+    return f"must be {want} (the chapter's default is {default_source}), got {value!r}"
 
 
 def _execute(ch: Chapter, timeout: float) -> tuple[float, str | None, int]:
