@@ -411,3 +411,8 @@ def test_study_value_of_the_wrong_kind_is_one_line_before_anything_runs(tmp_path
     (line,) = error_lines(proc)
     assert line.startswith("error: chapter 'audit': parameter 'cg_chord_percent' must be a list of numbers")
     assert "got 75.0" in line and "executing" not in proc.stdout
+
+
+def test_jobs_must_be_positive(tmp_path):
+    proc = run_build("--blade", DEFAULT_BLADE, "--no-html", "--executed-dir", tmp_path / "ex", "--jobs", "0")
+    assert proc.returncode == 2 and error_lines(proc) == ["error: --jobs must be at least 1, got 0"]

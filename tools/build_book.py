@@ -8,7 +8,8 @@
 Pipeline: every notebook chapter listed in ``<book-dir>/_toc.yml`` is read with
 jupytext, checked against its ``parameters`` cell, executed with papermill
 (kernel ``python3``, in a folder of its own whose files then move into the build
-tree; ``--jobs`` chapters at a time) into a fresh temporary build folder, then ``jupyter-book build -n -W --keep-going`` turns that
+tree; ``--jobs`` chapters at a time) into a fresh temporary build folder, then
+``jupyter-book build -n -W --keep-going`` turns that
 folder into HTML (with Jupyter Book's own execution off).  Only when everything
 succeeded is the new HTML swapped into the output folder; on any failure the
 previous site is left exactly as it was.
@@ -589,6 +590,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def build(args: argparse.Namespace) -> int:
     t_start = time.monotonic()
+    if args.jobs < 1:
+        raise BuildError(f"--jobs must be at least 1, got {args.jobs}", 2)
     book_dir = args.book_dir.resolve()
     blade = args.blade.resolve()
     study = args.study.resolve()
