@@ -18,6 +18,7 @@ import pytest
 
 pytest.register_assert_rewrite("book_fixtures")
 import yaml
+from rotorflutter import load_blade
 
 from book_fixtures import (
     BOOK,
@@ -132,6 +133,12 @@ def test_smoke_study_executes_every_chapter(tmp_path):
         assert "remove-cell" in defaults[0].metadata["tags"], name
         errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.output_type == "error"]
         assert not errors, f"{name}: {errors[0]['ename']}: {errors[0]['evalue']}"
+    # the smoke study sets no CG for the introduction: it takes the blade file's own
+    intro = nbformat.read(executed / "intro.ipynb", as_version=4)
+    glued = {o["metadata"]["scrapbook"]["name"]: o["data"] for c in intro.cells if c.cell_type == "code"
+             for o in c.get("outputs", []) if "scrapbook" in o.get("metadata", {})}
+    own = load_blade(DEFAULT_BLADE).cg_chord_percent()
+    assert float(glued["cg_intro"]["application/papermill.record/text/plain"]) == pytest.approx(own)
 
 
 # ---------------------------------------------------------------- full build
