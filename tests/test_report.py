@@ -92,7 +92,9 @@ def test_convergence_table_shows_every_run():
 def test_boundary_change_words():
     assert report.boundary_change(73.24, 26.52) == "moves it forward from 73.2% to 26.5% chord"
     assert report.boundary_change(26.5, 30.0) == "moves it aft from 26.5% to 30.0% chord"
-    assert report.boundary_change(26.5, 26.6, tolerance=0.25) == "leaves it at 26.6% chord"
+    assert report.boundary_change(27.7, 27.7, tolerance=0.25) == "leaves it at 27.7% chord"
+    assert report.boundary_change(27.8, 25.9, tolerance=3.0) == (
+        "leaves it where it was (27.8% and 25.9% chord agree within the bisection's 3% chord)")
     assert report.boundary_change(None, 40.0) == "brings one in at 40.0% chord"
     assert report.boundary_change(40.0, None) == "removes it (was 40.0% chord)"
     assert report.boundary_change(None, None) == "leaves the CGs studied without one"

@@ -149,7 +149,8 @@ def crossing_cg(study, band_kt: float):
 def boundary_change(before, after, tolerance: float = 0.0) -> str:
     """How a CG flutter boundary (% chord, None: none in the CGs studied) moved between two model steps.
 
-    'moves it forward from 73.2% to 26.5% chord', 'moves it aft …', 'leaves it at 73.2% chord',
+    'moves it forward from 73.2% to 26.5% chord', 'moves it aft …', 'leaves it at 73.2% chord' (or 'where
+    it was' with both values when they differ within ``tolerance``),
     'brings one in at 26.5% chord', 'removes it (was 73.2% chord)' or 'leaves the CGs studied
     without one'. Changes within ``tolerance`` (% chord, the bisection's) leave it in place.
     """
@@ -160,7 +161,10 @@ def boundary_change(before, after, tolerance: float = 0.0) -> str:
     if after is None:
         return f"removes it (was {before:.1f}% chord)"
     if abs(after - before) <= tolerance:
-        return f"leaves it at {after:.1f}% chord"
+        if f"{after:.1f}" == f"{before:.1f}":
+            return f"leaves it at {after:.1f}% chord"
+        return (f"leaves it where it was ({before:.1f}% and {after:.1f}% chord agree within the bisection's "
+                f"{tolerance:g}% chord)")
     way = "forward" if after < before else "aft"
     return f"moves it {way} from {before:.1f}% to {after:.1f}% chord"
 
