@@ -17,8 +17,27 @@ DEFECT_NAMES = {
 }
 
 
+class _Switches:
+    """Boolean switches (dataclass fields) with short names ``_names`` (short -> attribute)."""
+
+    _names: dict = {}
+    _what = "switch(es)"
+
+    @classmethod
+    def _all(cls, on: bool):
+        return cls(**{f.name: on for f in fields(cls)})
+
+    def switched(self, **changes: bool):
+        """A copy with some switched; keys are attribute names or short names."""
+        mapped = {self._names.get(k, k): bool(v) for k, v in changes.items()}
+        unknown = set(mapped) - {f.name for f in fields(self)}
+        if unknown:
+            raise ValueError(f"unknown {self._what} {sorted(unknown)}; known: {list(self._names)}")
+        return replace(self, **mapped)
+
+
 @dataclass(frozen=True)
-class Defects:
+class Defects(_Switches):
     """The listing's defects (see the thesis NOTES), each switchable on its own.
 
     Attributes
@@ -45,20 +64,14 @@ class Defects:
     fixed_pitch_inertia: bool = False
     sort_by_real_part: bool = False
 
+    _names = DEFECT_NAMES
+    _what = "defect(s)"
+
     @classmethod
     def for_fidelity(cls, fidelity: str) -> "Defects":
         if fidelity not in FIDELITIES:
             raise ValueError(f"fidelity must be one of {FIDELITIES}, got {fidelity!r}")
-        on = fidelity == "thesis"
-        return cls(**{f.name: on for f in fields(cls)})
-
-    def switched(self, **changes: bool) -> "Defects":
-        """A copy with some defects switched; keys are attribute names or short names."""
-        mapped = {DEFECT_NAMES.get(k, k): bool(v) for k, v in changes.items()}
-        unknown = set(mapped) - {f.name for f in fields(self)}
-        if unknown:
-            raise ValueError(f"unknown defect(s) {sorted(unknown)}; known: {list(DEFECT_NAMES)}")
-        return replace(self, **mapped)
+        return cls._all(fidelity == "thesis")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -83,7 +96,7 @@ PHYSICS_NAMES = {
 
 
 @dataclass(frozen=True)
-class Physics:
+class Physics(_Switches):
     """What the blade model contains beyond the listing's, each switchable on its own.
 
     Attributes
@@ -120,20 +133,14 @@ class Physics:
     compressibility: bool = False
     returning_wake: bool = False
 
+    _names = PHYSICS_NAMES
+    _what = "physics item(s)"
+
     @classmethod
     def for_model(cls, model: str) -> "Physics":
         if model not in MODELS:
             raise ValueError(f"model must be one of {MODELS}, got {model!r}")
-        on = model == "full"
-        return cls(**{f.name: on for f in fields(cls)})
-
-    def switched(self, **changes: bool) -> "Physics":
-        """A copy with some items switched; keys are attribute names or short names."""
-        mapped = {PHYSICS_NAMES.get(k, k): bool(v) for k, v in changes.items()}
-        unknown = set(mapped) - {f.name for f in fields(self)}
-        if unknown:
-            raise ValueError(f"unknown physics item(s) {sorted(unknown)}; known: {list(PHYSICS_NAMES)}")
-        return replace(self, **mapped)
+        return cls._all(model == "full")
 
     @property
     def ritz_structure(self) -> bool:

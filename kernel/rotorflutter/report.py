@@ -172,7 +172,8 @@ def boundary_change(before, after, tolerance: float = 0.0) -> str:
 def unstable_range(study, kind: str = "unstable at the lowest speed"):
     """(first, last) CG (% chord) of the first unbroken run of a CG study's positions (in its order) whose
     first flutter point is of ``kind``; None if there is none. A later run is not joined to it."""
-    hits = [s.first_flutter() is not None and s.first_flutter().kind == kind for s in study.sweeps]
+    firsts = [s.first_flutter() for s in study.sweeps]
+    hits = [f is not None and f.kind == kind for f in firsts]
     if not any(hits):
         return None
     i = hits.index(True)

@@ -49,14 +49,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .modes import _check_root, beam_roots, bending_shape, torsion_shape
+from .modes import ModeCounts, _check_root, beam_roots, bending_shape, torsion_shape
 from .rotating import _GW, _GX, _basis, ritz_matrices
 
 __all__ = ["RitzStructure", "ritz_structure", "assemble"]
 
 
 @dataclass(frozen=True)
-class RitzStructure:
+class RitzStructure(ModeCounts):
     """CG-independent integrals of a Ritz basis (dimensionless, x = s/L) and its shapes at the strips."""
 
     labels: tuple
@@ -72,14 +72,6 @@ class RitzStructure:
     shapes: np.ndarray  # (p, n) at the strips' midpoints
     element_position: np.ndarray  # (p,) fractions of L
     element_length: float  # m
-
-    @property
-    def n_bending(self) -> int:
-        return int(np.sum(self.kinds == 0))
-
-    @property
-    def n_torsion(self) -> int:
-        return int(np.sum(self.kinds == 1))
 
     @property
     def rigid_flap(self) -> bool:

@@ -143,8 +143,20 @@ def southwell_factor(root: str, beta: float, offset_ratio: float) -> float:
     return k0 + k1 * offset_ratio
 
 
+class ModeCounts:
+    """Counts of a mode set by kind, for dataclasses with a ``kinds`` field (0 bending, 1 torsion, per function)."""
+
+    @property
+    def n_bending(self) -> int:
+        return int(np.sum(self.kinds == 0))
+
+    @property
+    def n_torsion(self) -> int:
+        return int(np.sum(self.kinds == 1))
+
+
 @dataclass(frozen=True)
-class ModeSet:
+class ModeSet(ModeCounts):
     """Uncoupled normal modes sampled at the strip-theory elements.
 
     Attributes
@@ -175,14 +187,6 @@ class ModeSet:
     eigenvalues: np.ndarray
     nonrotating: np.ndarray
     centrifugal: np.ndarray
-
-    @property
-    def n_bending(self) -> int:
-        return int(np.sum(self.kinds == 0))
-
-    @property
-    def n_torsion(self) -> int:
-        return int(np.sum(self.kinds == 1))
 
     def rotating(self, rotor_speed: float) -> np.ndarray:
         """Rotating uncoupled frequencies ω = √(ω0² + K Ω²), rad/s, at Ω in rad/s."""
