@@ -35,6 +35,13 @@ class _Switches:
             raise ValueError(f"unknown {self._what} {sorted(unknown)}; known: {list(self._names)}")
         return replace(self, **mapped)
 
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    def active(self) -> list[str]:
+        """Short names of the switches that are on."""
+        return [short for short, attr in self._names.items() if getattr(self, attr)]
+
 
 @dataclass(frozen=True)
 class Defects(_Switches):
@@ -72,12 +79,6 @@ class Defects(_Switches):
         if fidelity not in FIDELITIES:
             raise ValueError(f"fidelity must be one of {FIDELITIES}, got {fidelity!r}")
         return cls._all(fidelity == "thesis")
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    def active(self) -> list[str]:
-        return [short for short, attr in DEFECT_NAMES.items() if getattr(self, attr)]
 
 
 #: Models: the listing's structure and aerodynamics, or everything the kernel has.
@@ -146,12 +147,6 @@ class Physics(_Switches):
     def ritz_structure(self) -> bool:
         """Whether the structure is built in the Ritz basis (any of the structural items)."""
         return self.ritz_basis or self.rigid_flap or self.pitch_flap_coupling or self.control_system
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    def active(self) -> list[str]:
-        return [short for short, attr in PHYSICS_NAMES.items() if getattr(self, attr)]
 
 
 MODE_SETS = {"3": (2, 1), "5": (3, 2)}
