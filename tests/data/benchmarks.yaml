@@ -568,3 +568,39 @@ state_space:
       axis but were not available to the project, so no published number is compared
     tolerance: 2.0e-6
     tolerance_reason: "relative; the kernel's lift is a midpoint sum over 2000 strips, the closed form's an integral"
+
+floquet:
+  hover_limit:
+    condition: "V -> 0: the Floquet exponents are the constant-coefficient state space's eigenvalues"
+    source: "Floquet's theorem: with constant coefficients Phi(T) = exp(A T) exactly (the piecewise exponentials are exact)"
+    tolerance: 1.0e-9
+    tolerance_reason: "relative to |eta|; rounding in the product of the step exponentials and in ln"
+  frozen_snapshot:
+    condition: "coefficients frozen at psi = 90 deg: the z-form's eigenvalues are the snapshot state space's"
+    source: "similarity transform z = Lambda y (rotorflutter.solvers.periodic)"
+    tolerance: 1.0e-12
+    tolerance_reason: "relative to the largest |eigenvalue|; rounding in two eigenvalue computations"
+  rigid_flap:
+    equation: >-
+      beta'' + gamma/8 (1 + 4/3 mu sin psi) beta' + [nu^2 + gamma/8 (4/3 mu cos psi + mu^2 sin 2psi)] beta = 0
+    equation_source: >-
+      W. Johnson, "Helicopter Theory", Princeton University Press 1980, ch. 5 (flapping equation of a centrally
+      hinged uniform blade, quasi-steady aerodynamics); the same equation and its Floquet roots for nu = 1,
+      gamma = 12 in D. A. Peters, S. M. Lieb & L. A. Ahaus, "Interpretation of Floquet Eigenvalues and Eigenvectors
+      for Periodic Systems", J. American Helicopter Society 56(3), 2011, 032001 (equation as quoted by public MATLAB
+      re-creations of its figures found with the search tool; the paper itself not seen)
+    hover: "eta = -gamma/16 +- i sqrt(nu^2 - (gamma/16)^2) per rev (closed form)"
+    constant_damping: >-
+      Liouville's formula (ln det Phi(T) = integral of tr A; not checked on the blade, whose lag roots' multipliers,
+      e^-40 and less, are below the rounding of det Phi): eta_1 + eta_2 = -gamma/8 per rev at every mu, so sigma = -gamma/16 for both roots while they are a
+      complex pair (closed form, derived in rotorflutter.rigid_flap)
+    lock: 12.0
+    nu: 1.0
+    tolerance: 1.0e-10
+    tolerance_reason: "absolute, per rev; 256 fourth-order steps, error ~1e-9 in Phi at mu = 1.2, less in sigma"
+    independent_integration_tolerance: 1.0e-9
+    independent_integration: "scipy.integrate.solve_ivp DOP853, rtol 1e-12, atol 1e-14, on dPhi/dpsi = A Phi"
+    published_boundary_not_found: >-
+      The advance ratio at which the rigid flapping blade becomes unstable (Peters & Hohenemser, J. AHS 16(2),
+      1971; Sissingh) was not found in a readable source with the search tool; the kernel's value (mu = 1.41 for
+      gamma = 12, nu = 1, signed equation) is checked against an independent integration, not a published number.
