@@ -18,8 +18,8 @@ PACKAGE = REPO / "kernel" / "rotorflutter"
 #: use them, the plots and their checks, and the command line, which loads blade files.
 EDGE_MODULES = {
     "rotorflutter.units", "rotorflutter.quantities", "rotorflutter.bladefile", "rotorflutter.bladefile_spanwise",
-    "rotorflutter.plotting", "rotorflutter.figure_checks",
-    "rotorflutter.cli", "rotorflutter.cli_guards", "rotorflutter.cli_map", "rotorflutter.cli_spanwise",
+    "rotorflutter.plotting", "rotorflutter.plotting_floquet", "rotorflutter.figure_checks",
+    "rotorflutter.cli", "rotorflutter.cli_guards", "rotorflutter.cli_map", "rotorflutter.cli_floquet", "rotorflutter.cli_spanwise",
     "rotorflutter.__main__",
 }
 HEAVY = {"pint", "matplotlib"}

@@ -81,7 +81,42 @@ TARGETS = {
     "study_p_default": ("200-CG study by the state space <= 10 s", 10.0, "fast_s"),
     "first_p_default": ("200-CG study by the state space <= 10 s", 10.0, "fast_s"),
     "cli": ("warm CLI call <= 1 s end to end", 1.0, "cli_s"),
+    "floquet": ("61-speed Floquet sweep of the default blade <= 10 s warm", 10.0, "fast_s"),
 }
+
+
+def run_floquet(repeat: int) -> dict:
+    """The Floquet sweep of the default blade (full model, 4+4 modes, 100 strips, 61 speeds, CG 30% chord: a
+    crossing to bisect) against its floor — the monodromy integrations alone (compiled, one per sweep speed and per
+    bisection step) — and against the NumPy/SciPy monodromy (scipy.linalg.expm) per speed, timed on 3 speeds."""
+    import warnings
+
+
+    import rotorflutter as rf
+    from rotorflutter.blade import chord_percent_to_cg_offset
+    from rotorflutter.studies.floquet import PeriodicBlade
+    from rotorflutter.studies.floquet_sweep import _prepared, _speeds_m_s
+
+    warnings.simplefilter("ignore")
+    blade = rf.load_blade(BLADE)
+    opts = {}
+    rf.floquet(blade, cg_chord_percent=30.0, speeds=[1.0, 100.0])  # load the numba cache
+    t_fast, res = _median_time(lambda: rf.floquet(blade, cg_chord_percent=30.0, **opts), repeat)
+    merged, prep = _prepared(blade, opts)
+    speeds = _speeds_m_s(None, merged)
+    pb = PeriodicBlade(prep, float(chord_percent_to_cg_offset(30.0, blade.elastic_axis)))
+    steps = pb.steps_needed(float(speeds[-1]), 48)
+    # monodromies the sweep integrates: one per speed (with the partial products), plus the bisection's and the
+    # crossing's own
+    n_mono = len(speeds) + 12
+    t_one, _ = _median_time(lambda: pb.monodromy(float(speeds[30]), steps, "exponential", keep=True), repeat)
+    t_ref, _ = _median_time(lambda: [pb.monodromy(float(v), steps, "reference", keep=True) for v in speeds[:3]],
+                            max(1, min(repeat, 2)))
+    return {"case": "floquet", "description": "Floquet sweep, default blade (f0 + 4+4 modes, 100 el., 61 speeds)",
+            "fast_s": t_fast, "floor_s": t_one * n_mono, "numpy_s": t_ref / 3 * n_mono, "steps": int(steps),
+            "states": int(pb.size), "monodromies": n_mono,
+            "first_instability_kt": None if res.first is None else res.first.forward_speed_kt,
+            "floor_ratio": t_fast / (t_one * n_mono), "numpy_ratio": (t_ref / 3 * n_mono) / t_fast}
 
 
 # ------------------------------------------------------------------ worker side (one case per process)
@@ -525,6 +560,12 @@ def report(results: dict) -> str:
         lines.append(f"  the state space's sweep (every root, exact σ) against the census p-k sweep of the same model: "
                      f"{b['fast_s'] / a['fast_s']:.1f}x faster ({_fmt(a['fast_s']).strip()} against "
                      f"{_fmt(b['fast_s']).strip()})")
+    if "floquet" in results:
+        f = results["floquet"]
+        lines += ["", f"{f['description']}: {_fmt(f['fast_s']).strip()}; floor (its {f['monodromies']} monodromy "
+                  f"integrations alone, {f['steps']} steps, {f['states']} states) {_fmt(f['floor_s']).strip()}, "
+                  f"fast ÷ floor {f['floor_ratio']:.2f}x; the same monodromies by SciPy's expm "
+                  f"{_fmt(f['numpy_s']).strip()}, {f['numpy_ratio']:.1f}x the fast sweep"]
     if "scaling" in results:
         lines += ["", "scaling (time relative to the smallest size; linear cost: relative time ≤ relative size):"]
         rows = results["scaling"]["rows"]
@@ -552,7 +593,8 @@ def targets(results: dict) -> list:
     out = []
     by_case = {c["case"]: c for c in results["cases"]}
     for case, (what, limit, key) in TARGETS.items():
-        src = results.get("startup") if case == "cli" else by_case.get(case)
+        src = results.get("startup") if case == "cli" else results.get("floquet") if case == "floquet" else \
+            by_case.get(case)
         if not src or key not in src:
             continue
         out.append({"case": case, "target": what, "limit": limit, "measured": src[key], "met": src[key] <= limit})
@@ -585,17 +627,19 @@ def main(argv=None) -> int:
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.worker:
-        res = run_scaling(args.repeat) if args.worker == "scaling" else run_case(args.worker, args.repeat)
+        res = (run_scaling(args.repeat) if args.worker == "scaling" else run_floquet(args.repeat)
+               if args.worker == "floquet" else run_case(args.worker, args.repeat))
         print(json.dumps(res))
         return 0
     if args.repeat < 1 or args.threads < 1:
         ap.error("--repeat and --threads must be at least 1")
     if args.quick:
         args.repeat, args.no_cold = 2, True
-    names = list(CASES) + ["scaling", "startup"] if args.cases == "all" else [c.strip() for c in args.cases.split(",")]
-    unknown = [n for n in names if n not in CASES and n not in ("scaling", "startup")]
+    extra = ("floquet", "scaling", "startup")
+    names = list(CASES) + list(extra) if args.cases == "all" else [c.strip() for c in args.cases.split(",")]
+    unknown = [n for n in names if n not in CASES and n not in extra]
     if unknown:
-        ap.error(f"unknown case(s) {', '.join(unknown)}; known: {', '.join(CASES)}, scaling, startup")
+        ap.error(f"unknown case(s) {', '.join(unknown)}; known: {', '.join(CASES)}, {', '.join(extra)}")
     if args.out is None:
         stem = "benchmark" if args.cases == "all" else "benchmark-" + "-".join(names)
         args.out = ROOT / "build" / "bench" / f"{stem}.json"
@@ -608,8 +652,8 @@ def main(argv=None) -> int:
     t_all = time.perf_counter()
     for n in names:
         print(f"  running {n} …", file=sys.stderr, flush=True)
-        if n == "scaling":
-            results["scaling"] = _worker(["--worker", "scaling", "--repeat", str(args.repeat)], env)
+        if n in ("scaling", "floquet"):
+            results[n] = _worker(["--worker", n, "--repeat", str(args.repeat)], env)
         elif n == "startup":
             results["startup"] = startup(args.threads, cache, args.repeat, not args.no_cold)
         else:

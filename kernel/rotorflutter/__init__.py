@@ -38,6 +38,7 @@ _LAZY = {
         "ClusterError",
     ),
     ".studies.build_facts": ("book_facts", "BuildFacts", "compute_facts"),
+    ".studies.floquet_sweep": ("floquet", "floquet_cg_study", "FloquetSweep", "FloquetInstability"),
     ".aero.theodorsen": ("theodorsen",),
     ".typical_section": ("typical_section_flutter",),
 }

@@ -137,9 +137,10 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--tolerance", type=float, default=None,
                    help="relative change of the first flutter speed that counts as converged (default 0.005)")
     c.add_argument("--all", action="store_true", help="run every mode set and element count (a full table)")
-    from . import cli_map
+    from . import cli_floquet, cli_map
 
     cli_map.add_parser(sub, _common, BOUNDS)
+    cli_floquet.add_parser(sub, _common, BOUNDS)
     t = sub.add_parser("typical-section", help="2-DOF pitch-plunge flutter (Theodorsen, k-method)")
     t.add_argument("--mu", type=float, required=True, help="mass ratio m/(pi rho b^2)")
     t.add_argument("--a", type=float, required=True, help="elastic axis, semichords aft of mid-chord")
@@ -463,6 +464,10 @@ def _main(argv=None) -> int:
                 from . import cli_map
 
                 rc = cli_map.run(args, out, _options(args), _cg_kwargs(args), json_text)
+            elif args.command == "floquet":
+                from . import cli_floquet
+
+                rc = cli_floquet.run(args, out, _options(args), _cg_kwargs(args), json_text)
             else:
                 rc = _cmd_typical(args, out)
         except (ValueError, OSError) as exc:  # BladeFileError is a ValueError

@@ -29,6 +29,8 @@ def estimated_seconds(args) -> tuple[float, str]:
         return one * n_cg * (2 if args.command == "overspeed" else 1), f"this {args.command} of {n_cg} CGs"
     if args.command == "map":
         return one * n_cg * len(args.values), f"this map of {len(args.values)} x {n_cg} points"
+    if args.command == "floquet":  # a monodromy per speed costs about two p-method sweep points
+        return 2 * one * n_cg, f"this Floquet study of {n_cg} CGs"
     if args.command == "convergence":
         sets = args.mode_sets or CONV_SETS
         counts = args.element_counts or CONV_ELEMENTS

@@ -1,0 +1,140 @@
+"""Sentences and tables of the Floquet chapter and the summary's Floquet row: snapshot against Floquet.
+
+Every function takes :class:`~rotorflutter.studies.floquet_sweep.FloquetSweep` results (or their first
+instabilities) and states only what they hold; the tests run them on generated blades.
+"""
+from __future__ import annotations
+
+import math
+
+from .facts_findings import MACH_VALID
+from .words import number_text
+
+#: Two first instabilities are "the same speed" within this many knots (the bisection's tolerance is 0.01 kt).
+SAME_KT = 0.5
+
+
+def instability_text(f, omega: float, last_kt: float) -> str:
+    """"flutter at 181.8 kt (μ = 0.42; f0 at 0.50/rev)", "divergence at 42.2 kt (μ = 0.10; f0)", "unstable from the
+    lowest speed (σ = +10.8 1/s; f0)", or "none up to 534 kt" (``last_kt`` the sweep's last speed)."""
+    if f is None:
+        return f"none up to {last_kt:.0f} kt"
+    if f.from_lowest:
+        what = "divergent" if f.real else "unstable"
+        return f"{what} from the lowest speed (σ = {f.decay_rate_1_s:+.3g} 1/s; {f.mode})"
+    tail = f"{f.mode}" if f.real else f"{f.mode} at {f.frequency_rad_s / omega:.2f}/rev"
+    return f"{f.kind} at {f.forward_speed_kt:.1f} kt (μ = {f.advance_ratio:.2f}; {tail})"
+
+
+def _speed(f, limit_kt: float = math.inf) -> float:
+    """A first instability's speed for comparisons: −1 from the lowest speed, +inf where none (or beyond
+    ``limit_kt``, the model's Mach range)."""
+    if f is None:
+        return math.inf
+    if f.from_lowest:
+        return -1.0
+    return f.forward_speed_kt if f.forward_speed_kt <= limit_kt else math.inf
+
+
+def conservative(snapshot, floquet, limit_kt: float = math.inf) -> str:
+    """Which answer is conservative (predicts the instability no later than the other) up to ``limit_kt`` (the
+    model's Mach range; an instability beyond it does not count): a short phrase."""
+    a, b = _speed(snapshot, limit_kt), _speed(floquet, limit_kt)
+    if a == b == math.inf:
+        return "neither finds one" + ("" if limit_kt == math.inf else f" up to {limit_kt:.0f} kt (the Mach range)")
+    if a == b == -1.0:
+        return "both: unstable from the lowest speed"
+    if abs(a - b) <= SAME_KT:
+        return "the same speed"
+    if a < b:
+        gap = "" if b == math.inf or a < 0 else f", by {b - a:.0f} kt"
+        return "the snapshot" + gap
+    gap = "" if a == math.inf or b < 0 else f", by {a - b:.0f} kt"
+    return "Floquet (the snapshot is not conservative" + gap + ")"
+
+
+def comparison_table(sweeps: dict, tip_speed_m_s: float, speed_of_sound_m_s: float) -> str:
+    """A Markdown table: per model and CG, the ψ = 90° snapshot's first instability, Floquet's, and which is
+    conservative. ``sweeps`` maps a model's name to its FloquetSweep list. Speeds beyond the Mach range
+    (the advancing tip above :data:`MACH_VALID`) are marked †."""
+    rows = ["| model | CG (% chord) | snapshot, ψ = 90° | Floquet, around the azimuth | conservative |",
+            "|---|---|---|---|---|"]
+    marked = False
+    for name, ss in sweeps.items():
+        for s in ss:
+            last = float(s.speeds_kt[-1])
+            cells = []
+            for f in (s.snapshot, s.first):
+                t = instability_text(f, s.rotor_speed_rad_s, last)
+                if f is not None and not f.from_lowest and beyond_mach(f.forward_speed_kt, tip_speed_m_s,
+                                                                       speed_of_sound_m_s):
+                    t += " †"
+                    marked = True
+                cells.append(t)
+            rows.append(f"| {name} | {s.cg_chord_percent:.1f} | {cells[0]} | {cells[1]} | "
+                        f"{conservative(s.snapshot, s.first, valid_kt(tip_speed_m_s, speed_of_sound_m_s))} |")
+    text = "\n".join(rows)
+    if marked:
+        text += (f"\n\n† beyond the model's Mach range: the advancing tip passes Mach {MACH_VALID:g} "
+                 f"({valid_kt(tip_speed_m_s, speed_of_sound_m_s):.0f} kt and above), where the Prandtl–Glauert "
+                 "strips are not valid; not a flutter statement.")
+    return text
+
+
+def valid_kt(tip_speed_m_s: float, speed_of_sound_m_s: float) -> float:
+    """The forward speed (kt) at which the advancing tip reaches Mach :data:`MACH_VALID`."""
+    from ..results import KNOT
+
+    return (MACH_VALID * speed_of_sound_m_s - tip_speed_m_s) / KNOT
+
+
+def beyond_mach(speed_kt: float, tip_speed_m_s: float, speed_of_sound_m_s: float) -> bool:
+    return speed_kt > valid_kt(tip_speed_m_s, speed_of_sound_m_s)
+
+
+def summary_sentence(sweep, checks: dict, tip_speed_m_s: float, speed_of_sound_m_s: float) -> str:
+    """The summary's Floquet row: the first instability around the azimuth at one CG against the snapshot's, with
+    the checks behind it (``checks``: ``steps_agree``, ``second_method_agree``, ``modes_agree`` booleans)."""
+    s = sweep
+    last = float(s.speeds_kt[-1])
+    f, n = s.first, s.snapshot
+    ft = instability_text(f, s.rotor_speed_rad_s, last)
+    nt = instability_text(n, s.rotor_speed_rad_s, last)
+    head = (f"Around the azimuth (Floquet, {s.model} model, {s.modes} modes) the first instability at the CG of "
+            f"{s.cg_chord_percent:.1f}% chord is {ft}; the advancing-blade snapshot (ψ = 90°) gives {nt}; the "
+            f"conservative answer: {conservative(n, f, valid_kt(tip_speed_m_s, speed_of_sound_m_s))}.")
+    ok = all(checks.values())
+    if f is not None and not f.from_lowest and beyond_mach(f.forward_speed_kt, tip_speed_m_s, speed_of_sound_m_s):
+        return head + " That speed is beyond the model's Mach range: it is not a flutter statement."
+    if ok:
+        return head + (" The Floquet answer is converged in azimuth steps and in modes, and a second integration "
+                       "(Runge–Kutta) confirms it.")
+    failed = [k.replace("_agree", "").replace("_", " ") for k, v in checks.items() if not v]
+    return head + f" It is not yet a flutter statement: the check(s) of {', '.join(failed)} did not agree."
+
+
+def steps_table(rows) -> str:
+    """Markdown table of the convergence in azimuth steps: rows (steps, σ 1/s, change)."""
+    out = ["| azimuth steps per revolution | largest Floquet σ (1/s) | change from the previous |", "|---|---|---|"]
+    prev = None
+    for n, sig in rows:
+        change = "—" if prev is None else number_text(abs(sig - prev), 2)
+        out.append(f"| {n} | {sig:+.6f} | {change} |")
+        prev = sig
+    return "\n".join(out)
+
+
+def azimuth_sentence(psi_deg, sigma, floquet_sigma: float, speed_kt: float) -> str:
+    """What the frozen-azimuth snapshots say against the Floquet exponent at one speed."""
+    import numpy as np
+
+    psi_deg, sigma = np.asarray(psi_deg, float), np.asarray(sigma, float)
+    i = int(np.argmax(sigma))
+    k = int(np.sum(sigma > 0))
+    span = (f"none of the {sigma.size} frozen azimuths has a growing root (largest σ = {sigma[i]:+.3g} 1/s, at "
+            f"ψ = {psi_deg[i]:.0f}°)" if k == 0 else
+            f"the frozen snapshot has a growing root at {k} of {sigma.size} azimuths (largest σ = {sigma[i]:+.3g} 1/s, "
+            f"at ψ = {psi_deg[i]:.0f}°)")
+    verdict = "grows" if floquet_sigma > 0 else "decays"
+    return (f"At {speed_kt:.0f} kt {span}; averaged over the revolution by Floquet's theorem the least stable motion "
+            f"{verdict}, σ = {floquet_sigma:+.3g} 1/s.")
