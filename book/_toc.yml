@@ -12,6 +12,7 @@ chapters:
   - file: overspeed
   - file: audit
   - file: beyond
+  - file: floquet
   - file: spanwise
   - file: maps
   - file: validation
