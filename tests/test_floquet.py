@@ -348,3 +348,12 @@ def test_table_blade(root):
     assert np.max(np.abs(a - b)) <= 1e-11 * np.max(np.abs(a))
     s = rf.floquet(bl, cg_chord_percent=30.0, modes="2+1", elements=12, speeds=[1.0, 150.0], steps=16)
     assert len(s.roots) == 2 and np.isfinite(s.max_sigma).all()
+
+
+def test_first_only_is_the_full_sweeps_first(default_blade, sweep30):
+    fo = rf.floquet(default_blade, cg_chord_percent=30.0, modes="2+2", elements=20, speeds=np.linspace(1, 260, 14),
+                    first_only=True)
+    assert fo.roots == [] and fo.first.kind == sweep30.first.kind and fo.first.mode == sweep30.first.mode
+    assert fo.first.forward_speed_kt == pytest.approx(sweep30.first.forward_speed_kt, abs=0.02)
+    k = int(np.sum(np.isfinite(fo.max_sigma)))
+    assert np.allclose(fo.max_sigma[:k], sweep30.max_sigma[:k], atol=1e-9)

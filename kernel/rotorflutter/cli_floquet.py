@@ -55,7 +55,8 @@ def run(args, out, options: dict, cg_kwargs: dict, json_text) -> int:
         raise ValueError("--speeds: expected at most 2000 forward speeds >= 0 kt")
     blade = load_blade(args.blade)
     try:
-        res = floquet_cg_study(blade, speeds=args.speeds, steps=args.steps, scheme=args.scheme, workers=args.workers,
+        res = floquet_cg_study(blade, speeds=args.speeds, steps=args.steps, scheme=args.scheme,
+                               first_only=not (args.roots or args.csv or args.json), workers=args.workers,
                                scheduler=args.scheduler, progress=not args.json, **cg_kwargs, **options)
     except ClusterError as exc:
         raise OSError(str(exc)) from exc

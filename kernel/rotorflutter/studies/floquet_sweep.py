@@ -73,16 +73,20 @@ class FloquetSweep(_JSON):
     tip_speed_m_s: float
     notes: list = field(default_factory=list)
 
+    growth: np.ndarray = None  # the largest Floquet σ per speed, 1/s (NaN past a first-only sweep's first instability)
+
     @property
     def max_sigma(self) -> np.ndarray:
-        """The largest Floquet σ at every speed, 1/s."""
-        return np.array([r.sigma.max() for r in self.roots])
+        """The largest Floquet σ at every speed, 1/s (NaN where a first-only sweep stopped)."""
+        return self.growth
 
     def to_dict(self) -> dict:
         return _clean(dict(blade=self.blade, cg_chord_percent=self.cg_chord_percent, model=self.model,
                            modes=self.modes, elements=self.elements, steps=self.steps,
                            first_instability=None if self.first is None else self.first.to_dict(),
                            snapshot_first_instability=None if self.snapshot is None else self.snapshot.to_dict(),
+                           speeds_kt=list(self.speeds_kt), largest_sigma_1_s=list(self.growth),
+                           snapshot_largest_sigma_1_s=list(self.snapshot_sigma),
                            speeds=[r.to_dict() for r in self.roots], notes=list(self.notes)))
 
     def rows(self) -> list[dict]:
@@ -181,30 +185,57 @@ def _prepared(blade, options):
         return opts, prepare(blade, **opts)
 
 
+def _first_only(pb, speeds, steps, scheme):
+    """(first instability, largest σ per speed up to it) from the largest σ alone; roots resolved only there."""
+    tip = pb.omega * pb.prep.blade.radius
+    growth = np.full(len(speeds), np.nan)
+    for i, v in enumerate(speeds):
+        growth[i] = pb.max_growth(float(v), steps, scheme, exact_steps=True)
+        if growth[i] <= 0.0:
+            continue
+        if i == 0:
+            r = pb.roots(float(v), steps, scheme, exact_steps=True)
+            j = r.least_stable()
+            kind = "divergent from the lowest speed" if r.kinds[j] == "real" else "unstable at the lowest speed"
+            return _instability(kind, v, r.exponents[j], r.modes[j], tip, "floquet"), growth
+        x = brentq(lambda u: pb.max_growth(u, steps, scheme, exact_steps=True), speeds[i - 1], float(v),
+                   xtol=CROSSING_TOL)
+        r = pb.roots(min(x + CROSSING_TOL, float(v)), steps, scheme, exact_steps=True)
+        j = r.least_stable()
+        return _instability("divergence" if r.kinds[j] == "real" else "flutter", x, r.exponents[j], r.modes[j], tip,
+                            "floquet"), growth
+    return None, growth
+
+
 def sweep_at(prep, cg_offset: float, speeds_m_s, steps: int = DEFAULT_STEPS, scheme: str = "exponential",
-             snapshot: bool = True) -> FloquetSweep:
-    """A Floquet sweep of a prepared analysis at one CG position (speeds in m/s)."""
+             snapshot: bool = True, first_only: bool = False) -> FloquetSweep:
+    """A Floquet sweep of a prepared analysis at one CG position (speeds in m/s). ``first_only``: the first
+    instability alone — the largest σ speed by speed up to it, the roots resolved only there (no ``roots``)."""
     if scheme not in SCHEMES:
         raise ValueError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
     pb = PeriodicBlade(prep, cg_offset)
     steps = pb.steps_needed(float(np.max(speeds_m_s)), steps)  # one step count for the whole sweep
     roots, prev = [], None
-    for v in speeds_m_s:
-        prev = pb.roots(float(v), steps, scheme, previous=prev, exact_steps=True)
-        roots.append(prev)
-    first = floquet_first(pb, speeds_m_s, roots, steps, scheme)
+    if first_only:
+        first, growth = _first_only(pb, speeds_m_s, steps, scheme)
+    else:
+        for v in speeds_m_s:
+            prev = pb.roots(float(v), steps, scheme, previous=prev, exact_steps=True)
+            roots.append(prev)
+        first = floquet_first(pb, speeds_m_s, roots, steps, scheme)
+        growth = np.array([r.sigma.max() for r in roots])
     snap, snap_sig = snapshot_first(pb, speeds_m_s) if snapshot else (None, np.full(len(speeds_m_s), np.nan))
     bl = prep.blade
     labels = prep.modes.labels  # the elastic mode set, as the sweeps name it (f0, F0: the rigid modes on top)
     mode_set = f"{sum(1 for x in labels if x[0] == 'f' and x != 'f0')}+{sum(1 for x in labels if x[0] == 'F' and x != 'F0')}"
     return FloquetSweep(bl.name, float(cg_offset_to_chord_percent(cg_offset, bl.elastic_axis)),
                         "full" if prep.ritz is not None else "listing", mode_set, int(len(prep.element_radius)),
-                        max(r.steps for r in roots), speeds_m_s / KNOT, roots, first, snap, snap_sig,
-                        float(bl.rotor_speed), float(bl.rotor_speed * bl.radius))
+                        int(steps), speeds_m_s / KNOT, roots, first, snap, snap_sig,
+                        float(bl.rotor_speed), float(bl.rotor_speed * bl.radius), growth=growth)
 
 
 def floquet(blade: Blade, *, cg_offset=None, cg_chord_percent=None, speeds=None, steps: int = DEFAULT_STEPS,
-            scheme: str = "exponential", **options) -> FloquetSweep:
+            scheme: str = "exponential", first_only: bool = False, **options) -> FloquetSweep:
     """Floquet sweep of one blade in forward flight at one CG position.
 
     Parameters
@@ -220,6 +251,9 @@ def floquet(blade: Blade, *, cg_offset=None, cg_chord_percent=None, speeds=None,
         :meth:`~rotorflutter.studies.floquet.PeriodicBlade.steps_needed`).
     scheme : {'exponential', 'reference', 'rk4'}
         The monodromy integration (see :mod:`rotorflutter.solvers.floquet`).
+    first_only : bool
+        The first instability alone: the largest σ speed by speed until it, every root resolved only there
+        (``roots`` empty; much cheaper where the blade is unstable early).
     **options
         Sweep options as for :func:`rotorflutter.sweep` (``model``, ``modes``, ``elements``, ``physics``, …);
         the condition is forward flight.
@@ -232,28 +266,29 @@ def floquet(blade: Blade, *, cg_offset=None, cg_chord_percent=None, speeds=None,
     cgs = resolve_cg(blade, cg_offset, cg_chord_percent)
     if len(cgs) != 1:
         raise ValueError("floquet takes one CG position; use floquet_cg_study for several")
-    return sweep_at(prep, float(cgs[0]), _speeds_m_s(speeds, opts), steps, scheme)
+    return sweep_at(prep, float(cgs[0]), _speeds_m_s(speeds, opts), steps, scheme, first_only=first_only)
 
 
-def _chunk(blade, cgs, speeds_m_s, steps, scheme, options):
+def _chunk(blade, cgs, speeds_m_s, steps, scheme, first_only, options):
     opts, prep = _prepared(blade, options)
-    return [sweep_at(prep, float(x), speeds_m_s, steps, scheme) for x in cgs]
+    return [sweep_at(prep, float(x), speeds_m_s, steps, scheme, first_only=first_only) for x in cgs]
 
 
 def floquet_cg_study(blade: Blade, *, cg_offset=None, cg_chord_percent=None, speeds=None, steps: int = DEFAULT_STEPS,
-                     scheme: str = "exponential", workers: int = 1, client=None, scheduler: str | None = None,
+                     scheme: str = "exponential", first_only: bool = False, workers: int = 1, client=None,
+                     scheduler: str | None = None,
                      chunk_cgs: int | None = None, progress: bool = False,
                      connect_timeout_s: float = CONNECT_TIMEOUT_S, **options) -> list[FloquetSweep]:
     """Floquet sweeps at many CG positions (arguments of :func:`floquet`), here (``workers=1``), in local processes
-    (``workers > 1``) or on Dask (``client`` or ``scheduler``), ``chunk_cgs`` CGs per chunk. The result is the same
-    wherever it ran."""
+    (``workers > 1``) or on Dask (``client`` or ``scheduler``), ``chunk_cgs`` CGs per chunk; ``first_only`` as for
+    :func:`floquet`. The result is the same wherever it ran."""
     opts = merged_options({**options, "method": "p"})
     cgs = resolve_cg(blade, cg_offset, cg_chord_percent)
     v = _speeds_m_s(speeds, opts)
     size = check_chunk("chunk_cgs", chunk_cgs)
     with Runner(workers=workers, client=client, scheduler=scheduler, connect_timeout_s=connect_timeout_s) as runner:
         parts = spans(len(cgs), size or runner.chunk_size(len(cgs)))
-        chunks = [(blade, cgs[a:b], v, steps, scheme, dict(options)) for a, b in parts]
+        chunks = [(blade, cgs[a:b], v, steps, scheme, first_only, dict(options)) for a, b in parts]
         out, _ = runner.map(_chunk, chunks, sizes=[b - a for a, b in parts], progress=progress,
                             desc="Floquet CG study", unit="CG")
     return [s for chunk in out for s in chunk]
