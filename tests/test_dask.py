@@ -70,6 +70,13 @@ def test_parameter_study_on_dask_equals_the_local_run(uh60, cluster, client):
         _same(rf.parameter_study(uh60, samples, cg_chord_percent=CGS, **kw, **OPTS), local)
 
 
+def test_floquet_cg_study_on_dask_equals_the_local_run(uh60, client):
+    kw = dict(cg_chord_percent=[28.0, 32.0], modes="2+1", elements=12, speeds=[1.0, 120.0, 240.0], steps=16)
+    local = rf.floquet_cg_study(uh60, **kw)
+    assert [s.to_json() for s in rf.floquet_cg_study(uh60, client=client, chunk_cgs=1, **kw)] == \
+        [s.to_json() for s in local]
+
+
 def test_a_failing_task_is_its_own_error_at_once(uh60, client):
     with pytest.raises(ValueError) as here:
         rf.flutter_map(uh60, cg_chord_percent=CGS, parameter="rotor_speed", values=[27.0], fidelity="bogus")

@@ -332,7 +332,7 @@ def test_floquet_checks(default_blade, sweep30):
     from rotorflutter.studies.floquet_sweep import floquet_checks
 
     c = floquet_checks(default_blade, sweep30, larger_modes="3+2", modes="2+2", elements=20)
-    assert set(c) == {"steps_agree", "modes_agree", "second_method_agree"}
+    assert set(c) == {"steps_agree", "modes_agree", "elements_agree", "second_method_agree"}
     assert c["steps_agree"] and c["second_method_agree"]
 
 

@@ -53,12 +53,25 @@ def conservative(snapshot, floquet, limit_kt: float = math.inf) -> str:
     return "Floquet (the snapshot is not conservative" + gap + ")"
 
 
-def comparison_table(sweeps: dict, tip_speed_m_s: float, speed_of_sound_m_s: float) -> str:
-    """A Markdown table: per model and CG, the ψ = 90° snapshot's first instability, Floquet's, and which is
-    conservative. ``sweeps`` maps a model's name to its FloquetSweep list. Speeds beyond the Mach range
+def checks_text(checks: dict | None) -> str:
+    """"converged, confirmed" where every check agrees, else what did not ("not converged in modes"), "—" unchecked."""
+    if checks is None:
+        return "—"
+    names = {"steps_agree": "azimuth steps", "modes_agree": "modes", "elements_agree": "strips",
+             "second_method_agree": "the second integration"}
+    failed = [names.get(k, k) for k, v in checks.items() if not v]
+    return "converged, confirmed" if not failed else "not converged: " + ", ".join(failed)
+
+
+def comparison_table(sweeps: dict, tip_speed_m_s: float, speed_of_sound_m_s: float, checks: dict | None = None) -> str:
+    """A Markdown table: per model and CG, the ψ = 90° snapshot's first instability, Floquet's, which is
+    conservative and (``checks``: (model, CG) → the checks of
+    :func:`~rotorflutter.studies.floquet_sweep.floquet_checks` within the Mach range) whether the Floquet answer is
+    converged and confirmed. ``sweeps`` maps a model's name to its FloquetSweep list. Speeds beyond the Mach range
     (the advancing tip above :data:`MACH_VALID`) are marked †."""
-    rows = ["| model | CG (% chord) | snapshot, ψ = 90° | Floquet, around the azimuth | conservative |",
-            "|---|---|---|---|---|"]
+    checks = checks or {}
+    rows = ["| model | CG (% chord) | snapshot, ψ = 90° | Floquet, around the azimuth | conservative | Floquet checked |",
+            "|---|---|---|---|---|---|"]
     marked = False
     for name, ss in sweeps.items():
         for s in ss:
@@ -71,13 +84,14 @@ def comparison_table(sweeps: dict, tip_speed_m_s: float, speed_of_sound_m_s: flo
                     t += " †"
                     marked = True
                 cells.append(t)
+            ck = checks_text(checks.get((name, round(s.cg_chord_percent, 6))))
             rows.append(f"| {name} | {s.cg_chord_percent:.1f} | {cells[0]} | {cells[1]} | "
-                        f"{conservative(s.snapshot, s.first, valid_kt(tip_speed_m_s, speed_of_sound_m_s))} |")
+                        f"{conservative(s.snapshot, s.first, valid_kt(tip_speed_m_s, speed_of_sound_m_s))} | {ck} |")
     text = "\n".join(rows)
     if marked:
         text += (f"\n\n† beyond the model's Mach range: the advancing tip passes Mach {MACH_VALID:g} "
                  f"({valid_kt(tip_speed_m_s, speed_of_sound_m_s):.0f} kt and above), where the Prandtl–Glauert "
-                 "strips are not valid; not a flutter statement.")
+                 "strips are not valid; not a flutter statement. The checks cover the speeds below it.")
     return text
 
 
@@ -94,7 +108,8 @@ def beyond_mach(speed_kt: float, tip_speed_m_s: float, speed_of_sound_m_s: float
 
 def summary_sentence(sweep, checks: dict, tip_speed_m_s: float, speed_of_sound_m_s: float) -> str:
     """The summary's Floquet row: the first instability around the azimuth at one CG against the snapshot's, with
-    the checks behind it (``checks``: ``steps_agree``, ``second_method_agree``, ``modes_agree`` booleans)."""
+    the checks behind it (``checks``: ``steps_agree``, ``modes_agree``, ``elements_agree``, ``second_method_agree``
+    booleans)."""
     s = sweep
     last = float(s.speeds_kt[-1])
     f, n = s.first, s.snapshot
@@ -105,10 +120,14 @@ def summary_sentence(sweep, checks: dict, tip_speed_m_s: float, speed_of_sound_m
             f"conservative answer: {conservative(n, f, valid_kt(tip_speed_m_s, speed_of_sound_m_s))}.")
     ok = all(checks.values())
     if f is not None and not f.from_lowest and beyond_mach(f.forward_speed_kt, tip_speed_m_s, speed_of_sound_m_s):
-        return head + " That speed is beyond the model's Mach range: it is not a flutter statement."
+        lim = valid_kt(tip_speed_m_s, speed_of_sound_m_s)
+        below = (f"no Floquet root grows below {lim:.0f} kt, converged in azimuth steps, modes and strips and "
+                 "confirmed by a second integration (Runge–Kutta)" if ok else
+                 f"the answer below {lim:.0f} kt is not yet a flutter statement ({checks_text(checks)})")
+        return head + f" That speed is beyond the model's Mach range, so it is not a flutter statement; {below}."
     if ok:
-        return head + (" The Floquet answer is converged in azimuth steps and in modes, and a second integration "
-                       "(Runge–Kutta) confirms it.")
+        return head + (" The Floquet answer is converged in azimuth steps, modes and strips, and a second "
+                       "integration (Runge–Kutta) confirms it.")
     failed = [k.replace("_agree", "").replace("_", " ") for k, v in checks.items() if not v]
     return head + f" It is not yet a flutter statement: the check(s) of {', '.join(failed)} did not agree."
 

@@ -317,21 +317,32 @@ def _same(a, b, rel=0.02) -> bool:
     return abs(a - b) <= max(rel * max(a, b), 0.5 * KNOT)
 
 
-def floquet_checks(blade: Blade, sweep: FloquetSweep, *, larger_modes: str, **options) -> dict:
+def floquet_checks(blade: Blade, sweep: FloquetSweep, *, larger_modes: str, speed_limit_kt: float | None = None,
+                   **options) -> dict:
     """The checks behind a Floquet first instability (the scientific standard's): the same first-instability speed
-    (within 2% or 0.5 kt) with twice the azimuth steps and with the larger mode set ``larger_modes``, and the second,
-    independent integration (Runge–Kutta) finding σ < 0 just below it and σ > 0 just above it (or the same sign at
-    the sweep's ends where there is no crossing). ``options`` those the sweep was run with."""
+    (within 2% or 0.5 kt) with twice the azimuth steps, with the larger mode set ``larger_modes`` and with twice the
+    strip elements, and the second, independent integration (Runge–Kutta) finding σ < 0 just below it and σ > 0 just
+    above it (or the same sign at the sweep's ends where there is no crossing). ``speed_limit_kt``: only the sweep's
+    speeds up to it count (the model's Mach range: a first instability beyond it is "none" there). ``options``
+    those the sweep was run with."""
     opts, prep = _prepared(blade, options)
     cg = float(resolve_cg(blade, None, sweep.cg_chord_percent)[0])
-    v = sweep.speeds_kt * KNOT
+    limit = np.inf if speed_limit_kt is None else float(speed_limit_kt)
+    v = sweep.speeds_kt[sweep.speeds_kt <= limit] * KNOT
+    if v.size == 0:  # the limit below every sweep speed: the lowest speed alone
+        v = sweep.speeds_kt[:1] * KNOT
     pb = PeriodicBlade(prep, cg)
     f = sweep.first
     base = None if f is None else (-1.0 if f.from_lowest else f.forward_speed_kt * KNOT)
+    if base is not None and base > float(v[-1]):
+        base = None  # beyond the speeds that count
     doubled = first_speed(pb, v, 2 * sweep.steps)
     _, prep2 = _prepared(blade, {**options, "modes": larger_modes})
     pb2 = PeriodicBlade(prep2, cg)
     larger = first_speed(pb2, v, pb2.steps_needed(float(v[-1]), sweep.steps))
+    _, prep3 = _prepared(blade, {**options, "elements": 2 * sweep.elements})
+    pb3 = PeriodicBlade(prep3, cg)
+    finer = first_speed(pb3, v, pb3.steps_needed(float(v[-1]), sweep.steps))
 
     def rk4(speed):
         P, _ = pb.monodromy(speed, pb.rk4_steps(speed, 1.5), "rk4")
@@ -344,4 +355,5 @@ def floquet_checks(blade: Blade, sweep: FloquetSweep, *, larger_modes: str, **op
     else:
         d = max(0.01 * base, 0.5 * KNOT)
         second = rk4(max(base - d, float(v[0]))) < 0.0 < rk4(base + d)
-    return {"steps_agree": _same(base, doubled), "modes_agree": _same(base, larger), "second_method_agree": second}
+    return {"steps_agree": _same(base, doubled), "modes_agree": _same(base, larger),
+            "elements_agree": _same(base, finer), "second_method_agree": second}
