@@ -357,3 +357,19 @@ def test_first_only_is_the_full_sweeps_first(default_blade, sweep30):
     assert fo.first.forward_speed_kt == pytest.approx(sweep30.first.forward_speed_kt, abs=0.02)
     k = int(np.sum(np.isfinite(fo.max_sigma)))
     assert np.allclose(fo.max_sigma[:k], sweep30.max_sigma[:k], atol=1e-9)
+
+
+def test_checks_text_and_beyond_mach_sentence(sweep30):
+    assert ff.checks_text(None) == "—"
+    assert ff.checks_text({"steps_agree": True, "modes_agree": True}) == "converged, confirmed"
+    assert ff.checks_text({"steps_agree": True, "modes_agree": False, "elements_agree": False}) == \
+        "not converged: modes, strips"
+    ok = {"steps_agree": True, "modes_agree": True, "elements_agree": True, "second_method_agree": True}
+    f = sweep30.first
+    # a speed of sound that puts the Floquet first instability beyond the Mach range, and one that does not
+    low = (221.0 + f.forward_speed_kt * KNOT * 0.5) / 0.9
+    high = (221.0 + f.forward_speed_kt * KNOT * 2.0) / 0.9
+    assert "not a flutter statement; no Floquet root grows below" in ff.summary_sentence(sweep30, ok, 221.0, low)
+    assert "converged in azimuth steps, modes and strips" in ff.summary_sentence(sweep30, ok, 221.0, high)
+    bad = {**ok, "modes_agree": False}
+    assert "not yet a flutter statement" in ff.summary_sentence(sweep30, bad, 221.0, high)
