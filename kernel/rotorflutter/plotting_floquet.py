@@ -17,10 +17,9 @@ def disc_speed_map(mu: float, root_cutout: float = 0.0, speed_kt: float | None =
     fig, ax = plt.subplots(figsize=(5.4, 4.6))
     lim = max(abs(U.min()), abs(U.max()))
     cs = ax.contourf(X, Y, U, levels=np.linspace(-lim, lim, 25), cmap="RdBu_r")
-    ax.contour(X, Y, U, levels=[0.0], colors="k", linewidths=1.2)
     t = np.linspace(np.pi, 2 * np.pi, 200)
     rc = -mu * np.sin(t)
-    ax.plot(rc * np.sin(t), -rc * np.cos(t), "k--", lw=1.0, label="reversed flow: r < −μR sin ψ")
+    ax.plot(rc * np.sin(t), -rc * np.cos(t), "k--", lw=1.2, label="reversed flow inside: r < −μR sin ψ")
     ax.set_aspect("equal")
     ax.set_xlabel("lateral position / R (advancing side right)")
     ax.set_ylabel("position / R (flight direction up)")
@@ -49,10 +48,14 @@ def sigma_around_azimuth(psi_deg, sigma, floquet_sigma: float, speed_kt: float):
     return fig
 
 
-def sigma_against_speed(curves: dict):
+def sigma_against_speed(curves: dict, mach_limit_kt: float | None = None):
     """Floquet's largest σ (solid) and the ψ = 90° snapshot's (dashed) against forward speed; ``curves`` maps a
-    label to (speeds kt, Floquet σ, snapshot σ)."""
+    label to (speeds kt, Floquet σ, snapshot σ); speeds beyond ``mach_limit_kt`` (the model's Mach range) shaded."""
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    if mach_limit_kt is not None:
+        top = max(float(np.nanmax(v)) for v, _, _ in curves.values())
+        if mach_limit_kt < top:
+            ax.axvspan(mach_limit_kt, top, color="0.9", zorder=0, label="beyond the Mach range")
     for i, (label, (v, fl, sn)) in enumerate(curves.items()):
         ax.plot(v, fl, "-", color=f"C{i}", label=f"{label}: Floquet")
         ax.plot(v, sn, "--", color=f"C{i}", lw=1.0, label=f"{label}: snapshot ψ = 90°")
