@@ -17,6 +17,12 @@ KNOT = 1852.0 / 3600.0  # m/s
 REAL_KINDS = ("divergence", "divergent from the lowest speed")
 
 
+def mode_set_of(labels) -> str:
+    """The mode set of mode labels as 'NB+NT': elastic bending + torsion modes (rigid f0, F0 not counted)."""
+    elastic = [lab[0] for lab in labels if lab not in ("f0", "F0")]
+    return f"{elastic.count('f')}+{elastic.count('F')}"
+
+
 def _clean(x):
     """JSON-safe plain Python values (NaN → None)."""
     if isinstance(x, dict):
@@ -246,8 +252,7 @@ class SweepResult(_JSON):
     @property
     def mode_set(self) -> str:
         """The mode set as 'NB+NT': elastic bending + torsion modes (rigid f0, F0 not counted)."""
-        elastic = [lab[0] for lab in self.mode_labels if lab not in ("f0", "F0")]
-        return f"{elastic.count('f')}+{elastic.count('F')}"
+        return mode_set_of(self.mode_labels)
 
     def dominant_label(self, point: int, branch: int) -> str:
         """Label of the mode with the largest energy share of a branch at a point ('' if unknown)."""

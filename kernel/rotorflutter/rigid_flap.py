@@ -70,14 +70,14 @@ def mean_damping(lock: float, mu: float, reversed_flow: str = "signed", points: 
 
 def monodromy(lock: float, mu: float, nu: float = 1.0, reversed_flow: str = "signed", steps: int = 256) -> np.ndarray:
     """Φ(2π) by the fourth-order piecewise exponentials of :mod:`rotorflutter.solvers.floquet`."""
-    from .solvers.floquet import ALPHA, GAUSS, expm
+    from .solvers.floquet import GAUSS, expm, step_product
 
     h = 2 * np.pi / steps
     Phi = np.eye(2)
     for k in range(steps):
         A1 = flap_matrix((k + GAUSS[0]) * h, lock, mu, nu, reversed_flow)
         A2 = flap_matrix((k + GAUSS[1]) * h, lock, mu, nu, reversed_flow)
-        Phi = expm(h * (ALPHA[1] * A1 + ALPHA[0] * A2)) @ expm(h * (ALPHA[0] * A1 + ALPHA[1] * A2)) @ Phi
+        Phi = step_product(A1, A2, h, expm) @ Phi
     return Phi
 
 

@@ -147,12 +147,17 @@ def mach_clause(d: dict | None, facts) -> str:
             f"correction (beyond about {MACH_VALID:g}): outside the model's validity, not a flutter statement")
 
 
+def mach_limit_kt(tip_speed_m_s: float, speed_of_sound_m_s: float) -> float:
+    """The forward speed (kt) at which the advancing tip (ΩR + V, m/s; a in m/s) reaches :data:`MACH_VALID`."""
+    return (MACH_VALID * speed_of_sound_m_s - tip_speed_m_s) / KNOT
+
+
 def valid_speed_kt(facts) -> float | None:
     """The forward speed (kt) at which the advancing tip reaches :data:`MACH_VALID`, None for an older facts file."""
     m = facts.model
     if "hover_tip_speed_m_s" not in m:
         return None
-    return (MACH_VALID * m["speed_of_sound_m_s"] - m["hover_tip_speed_m_s"]) / KNOT
+    return mach_limit_kt(m["hover_tip_speed_m_s"], m["speed_of_sound_m_s"])
 
 
 def in_band(d: dict | None, band_kt: float) -> bool:

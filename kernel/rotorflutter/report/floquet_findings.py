@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from .facts_findings import MACH_VALID
+from .facts_findings import MACH_VALID, mach_limit_kt
 from .words import number_text
 
 #: Two first instabilities are "the same speed" within this many knots (the bisection's tolerance is 0.01 kt).
@@ -96,10 +96,9 @@ def comparison_table(sweeps: dict, tip_speed_m_s: float, speed_of_sound_m_s: flo
 
 
 def valid_kt(tip_speed_m_s: float, speed_of_sound_m_s: float) -> float:
-    """The forward speed (kt) at which the advancing tip reaches Mach :data:`MACH_VALID`."""
-    from ..results import KNOT
-
-    return (MACH_VALID * speed_of_sound_m_s - tip_speed_m_s) / KNOT
+    """The forward speed (kt) at which the advancing tip reaches Mach :data:`MACH_VALID`
+    (:func:`~rotorflutter.report.facts_findings.mach_limit_kt`)."""
+    return mach_limit_kt(tip_speed_m_s, speed_of_sound_m_s)
 
 
 def beyond_mach(speed_kt: float, tip_speed_m_s: float, speed_of_sound_m_s: float) -> bool:

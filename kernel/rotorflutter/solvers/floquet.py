@@ -175,11 +175,17 @@ def monodromy_rk4(steps, omega, U0, dU, left, right, frac, compressible, speed_o
     return _unbalanced(Phi, scale)
 
 
+def step_product(A1, A2, h, exp=None):
+    """One fourth-order commutator-free step (see the module): the matrix taking a state from t to t + h, given A at
+    the step's two Gauss points (NumPy; ``exp`` the matrix exponential, SciPy's by default)."""
+    if exp is None:
+        from scipy.linalg import expm as exp
+    return exp(h * (ALPHA[1] * A1 + ALPHA[0] * A2)) @ exp(h * (ALPHA[0] * A1 + ALPHA[1] * A2))
+
+
 def monodromy_reference(steps, keep, omega, U0, dU, left, right, frac, compressible, speed_of_sound, mach_cap, mt_inv, K,
                         pirho, shapes, kinds, d, b, a, nshapes, nw, nb, na, lag_A, lag_b, scale):
     """NumPy/SciPy twin of :func:`monodromy` (scipy.linalg.expm, the reference state matrix)."""
-    from scipy.linalg import expm as sp_expm
-
     T = 2.0 * np.pi / omega
     h = T / steps
     left, right, frac = np.asarray(left), np.asarray(right), np.asarray(frac)
@@ -199,7 +205,7 @@ def monodromy_reference(steps, keep, omega, U0, dU, left, right, frac, compressi
     out = [Phi] if keep else []
     for k in range(steps):
         A1, A2 = matrix((k + GAUSS[0]) * h), matrix((k + GAUSS[1]) * h)
-        Phi = sp_expm(h * (ALPHA[1] * A1 + ALPHA[0] * A2)) @ sp_expm(h * (ALPHA[0] * A1 + ALPHA[1] * A2)) @ Phi
+        Phi = step_product(A1, A2, h) @ Phi
         if keep:
             out.append(Phi)
     un = np.asarray(scale)[:, None] / np.asarray(scale)[None, :]

@@ -20,7 +20,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..blade import Blade, cg_offset_to_chord_percent
-from ..results import FT, KNOT, _JSON, _clean
+from ..results import FT, KNOT, _JSON, _clean, mode_set_of
 from .distributed import CONNECT_TIMEOUT_S, Runner, check_chunk, spans
 from .floquet import CROSSING_TOL, DEFAULT_STEPS, SCHEMES, PeriodicBlade, _as_knots
 from .notes import CompressibilityLimitWarning, IllPosedModelWarning, UnrealizableSectionWarning
@@ -115,6 +115,28 @@ def _instability(kind, speed, root, mode, tip, method) -> FloquetInstability:
                               float(abs(root.imag)), mode, float(speed) / tip, method)
 
 
+def crossing(growth, speeds, known=None):
+    """(index, speed m/s, σ per speed) of a sweep's first instability: the first speed with σ > 0 and the crossing
+    bisected before it (index 0: unstable from the lowest speed, the speed that lowest one); (None, None, σ) where
+    no σ > 0. ``growth(v)`` is the largest σ (1/s) at v (m/s); ``known`` its values at every speed where already
+    computed (else computed speed by speed up to the first positive one, NaN after it)."""
+    sig = np.full(len(speeds), np.nan) if known is None else np.asarray(known, float)
+    for i, v in enumerate(speeds):
+        if known is None:
+            sig[i] = growth(float(v))
+        if sig[i] > 0.0:
+            if i == 0:
+                return 0, float(v), sig
+            return i, float(brentq(growth, float(speeds[i - 1]), float(v), xtol=CROSSING_TOL)), sig
+    return None, None, sig
+
+
+def _kind(real: bool, lowest: bool) -> str:
+    if lowest:
+        return "divergent from the lowest speed" if real else "unstable at the lowest speed"
+    return "divergence" if real else "flutter"
+
+
 def snapshot_first(pb: PeriodicBlade, speeds) -> tuple[FloquetInstability | None, np.ndarray]:
     """The frozen ψ = 90° state space's first instability (largest eigenvalue σ > 0, bisected) and its largest σ per
     speed (speeds in m/s)."""
@@ -124,19 +146,13 @@ def snapshot_first(pb: PeriodicBlade, speeds) -> tuple[FloquetInstability | None
         ev = pb.frozen_eigenvalues(v, 0.5 * np.pi)
         return ev[np.argmax(ev.real)]
 
-    sig = np.array([top(v).real for v in speeds])
-    hit = np.flatnonzero(sig > 0.0)
-    if not hit.size:
+    i, v, sig = crossing(lambda x: top(x).real, speeds, known=[top(x).real for x in speeds])
+    if i is None:
         return None, sig
-    i = int(hit[0])
-    if i == 0:
-        p = top(speeds[0])
-        kind = "divergent from the lowest speed" if abs(p.imag) < 1e-9 * abs(p) else "unstable at the lowest speed"
-        return _instability(kind, speeds[0], p, _frozen_mode(pb, speeds[0]), tip, "snapshot"), sig
-    v = brentq(lambda x: top(x).real, speeds[i - 1], speeds[i], xtol=CROSSING_TOL)
-    p = top(min(v + CROSSING_TOL, speeds[i]))
-    kind = "divergence" if abs(p.imag) < 1e-9 * abs(p) else "flutter"
-    return _instability(kind, v, p, _frozen_mode(pb, min(v + CROSSING_TOL, speeds[i])), tip, "snapshot"), sig
+    at = v if i == 0 else min(v + CROSSING_TOL, float(speeds[i]))  # just past the crossing: the growing root
+    p = top(at)
+    kind = _kind(abs(p.imag) < 1e-9 * abs(p), i == 0)
+    return _instability(kind, v, p, _frozen_mode(pb, at), tip, "snapshot"), sig
 
 
 def _frozen_mode(pb, speed) -> str:
@@ -146,25 +162,22 @@ def _frozen_mode(pb, speed) -> str:
     return pb.model.dominant(vec[:pb.model.n, j], speed)
 
 
-def floquet_first(pb: PeriodicBlade, speeds, roots: list, steps: int, scheme: str) -> FloquetInstability | None:
-    """The first Floquet instability of a sweep (speeds m/s, their roots), the crossing bisected on the largest σ."""
+def floquet_first(pb: PeriodicBlade, speeds, steps: int, scheme: str, roots: list | None = None):
+    """(the first Floquet instability, the largest σ per speed) of a sweep (speeds m/s): from ``roots`` at every
+    speed where given, else from the largest σ alone speed by speed up to it; the crossing bisected on the largest
+    σ, every root resolved there."""
     tip = pb.omega * pb.prep.blade.radius
-    sig = np.array([r.sigma.max() for r in roots])
-    hit = np.flatnonzero(sig > 0.0)
-    if not hit.size:
-        return None
-    i = int(hit[0])
+    known = None if roots is None else [r.sigma.max() for r in roots]
+    i, v, sig = crossing(lambda x: pb.max_growth(x, steps, scheme, exact_steps=True), speeds, known)
+    if i is None:
+        return None, sig
     if i == 0:
-        r = roots[0]
-        j = r.least_stable()
-        kind = ("divergent from the lowest speed" if r.kinds[j] == "real" else "unstable at the lowest speed")
-        return _instability(kind, speeds[0], r.exponents[j], r.modes[j], tip, "floquet")
-    v = brentq(lambda x: pb.max_growth(x, steps, scheme, exact_steps=True), speeds[i - 1], speeds[i],
-               xtol=CROSSING_TOL)
-    r = pb.roots(min(v + CROSSING_TOL, speeds[i]), steps, scheme, previous=roots[i - 1], exact_steps=True)
+        r = roots[0] if roots else pb.roots(v, steps, scheme, exact_steps=True)
+    else:
+        r = pb.roots(min(v + CROSSING_TOL, float(speeds[i])), steps, scheme,
+                     previous=roots[i - 1] if roots else None, exact_steps=True)
     j = r.least_stable()
-    kind = "divergence" if r.kinds[j] == "real" else "flutter"
-    return _instability(kind, v, r.exponents[j], r.modes[j], tip, "floquet")
+    return _instability(_kind(r.kinds[j] == "real", i == 0), v, r.exponents[j], r.modes[j], tip, "floquet"), sig
 
 
 def _speeds_m_s(speeds, options) -> np.ndarray:
@@ -185,28 +198,6 @@ def _prepared(blade, options):
         return opts, prepare(blade, **opts)
 
 
-def _first_only(pb, speeds, steps, scheme):
-    """(first instability, largest σ per speed up to it) from the largest σ alone; roots resolved only there."""
-    tip = pb.omega * pb.prep.blade.radius
-    growth = np.full(len(speeds), np.nan)
-    for i, v in enumerate(speeds):
-        growth[i] = pb.max_growth(float(v), steps, scheme, exact_steps=True)
-        if growth[i] <= 0.0:
-            continue
-        if i == 0:
-            r = pb.roots(float(v), steps, scheme, exact_steps=True)
-            j = r.least_stable()
-            kind = "divergent from the lowest speed" if r.kinds[j] == "real" else "unstable at the lowest speed"
-            return _instability(kind, v, r.exponents[j], r.modes[j], tip, "floquet"), growth
-        x = brentq(lambda u: pb.max_growth(u, steps, scheme, exact_steps=True), speeds[i - 1], float(v),
-                   xtol=CROSSING_TOL)
-        r = pb.roots(min(x + CROSSING_TOL, float(v)), steps, scheme, exact_steps=True)
-        j = r.least_stable()
-        return _instability("divergence" if r.kinds[j] == "real" else "flutter", x, r.exponents[j], r.modes[j], tip,
-                            "floquet"), growth
-    return None, growth
-
-
 def sweep_at(prep, cg_offset: float, speeds_m_s, steps: int = DEFAULT_STEPS, scheme: str = "exponential",
              snapshot: bool = True, first_only: bool = False) -> FloquetSweep:
     """A Floquet sweep of a prepared analysis at one CG position (speeds in m/s). ``first_only``: the first
@@ -216,18 +207,14 @@ def sweep_at(prep, cg_offset: float, speeds_m_s, steps: int = DEFAULT_STEPS, sch
     pb = PeriodicBlade(prep, cg_offset)
     steps = pb.steps_needed(float(np.max(speeds_m_s)), steps)  # one step count for the whole sweep
     roots, prev = [], None
-    if first_only:
-        first, growth = _first_only(pb, speeds_m_s, steps, scheme)
-    else:
+    if not first_only:
         for v in speeds_m_s:
             prev = pb.roots(float(v), steps, scheme, previous=prev, exact_steps=True)
             roots.append(prev)
-        first = floquet_first(pb, speeds_m_s, roots, steps, scheme)
-        growth = np.array([r.sigma.max() for r in roots])
+    first, growth = floquet_first(pb, speeds_m_s, steps, scheme, roots if not first_only else None)
     snap, snap_sig = snapshot_first(pb, speeds_m_s) if snapshot else (None, np.full(len(speeds_m_s), np.nan))
     bl = prep.blade
-    labels = prep.modes.labels  # the elastic mode set, as the sweeps name it (f0, F0: the rigid modes on top)
-    mode_set = f"{sum(1 for x in labels if x[0] == 'f' and x != 'f0')}+{sum(1 for x in labels if x[0] == 'F' and x != 'F0')}"
+    mode_set = mode_set_of(prep.modes.labels)
     return FloquetSweep(bl.name, float(cg_offset_to_chord_percent(cg_offset, bl.elastic_axis)),
                         "full" if prep.ritz is not None else "listing", mode_set, int(len(prep.element_radius)),
                         int(steps), speeds_m_s / KNOT, roots, first, snap, snap_sig,
@@ -297,16 +284,13 @@ def floquet_cg_study(blade: Blade, *, cg_offset=None, cg_chord_percent=None, spe
 def first_speed(pb: PeriodicBlade, speeds_m_s, steps: int, scheme: str = "exponential") -> float | None:
     """The first Floquet instability's speed alone (m/s; −1 where unstable from the lowest speed, None where none),
     from the largest σ at each speed (no root resolution)."""
-    prev = None
-    for v in speeds_m_s:
-        s = pb.max_growth(float(v), steps, scheme, exact_steps=True)
-        if s > 0.0:
-            if prev is None:
-                return -1.0
-            return float(brentq(lambda x: pb.max_growth(x, steps, scheme, exact_steps=True), prev, float(v),
-                                xtol=CROSSING_TOL))
-        prev = float(v)
-    return None
+    i, v, _ = crossing(lambda x: pb.max_growth(x, steps, scheme, exact_steps=True), speeds_m_s)
+    return None if i is None else (-1.0 if i == 0 else v)
+
+
+def larger_mode_set(modes: str) -> str:
+    """One more mode of each family: '4+4' → '5+5' (the convergence check's next set)."""
+    return "+".join(str(int(x) + 1) for x in str(modes).split("+"))
 
 
 def _same(a, b, rel=0.02) -> bool:
