@@ -373,3 +373,25 @@ def test_checks_text_and_beyond_mach_sentence(sweep30):
     assert "converged in azimuth steps, modes and strips" in ff.summary_sentence(sweep30, ok, 221.0, high)
     bad = {**ok, "modes_agree": False}
     assert "not yet a flutter statement" in ff.summary_sentence(sweep30, bad, 221.0, high)
+
+
+def test_snapshot_column_agrees_with_the_p_method(default_blade):
+    """The chapter's statement that the full model's snapshot column matches the p-method's table is computed:
+    true for the default blade, and it names the CGs where a row is changed."""
+    from dataclasses import replace
+
+    settings = dict(cg_first=25.0, cg_last=90.0, cg_step=32.5, points=21, elements=20, full_mode_sets=["2+2", "3+3"],
+                    listing_mode_sets=["2+1", "3+3"], element_counts=[20, 30], tolerance=0.05)
+    facts = rf.compute_facts(default_blade, **settings)
+    opts = {k: v for k, v in facts.options("full").items() if k not in ("method", "points")}
+    speeds = np.linspace(1.0, 901.0, 21) * 0.3048 / KNOT
+    full = rf.floquet_cg_study(default_blade, cg_chord_percent=facts.cgs, speeds=speeds, first_only=True, **opts)
+    text = ff.snapshot_agreement_sentence(full, facts)
+    assert f"at all {len(facts.rows)} CGs both have" in text and "no second method checks it" in text
+    moved = [replace(full[0], snapshot=None if full[0].snapshot else _inst("flutter", 50.0, w=10.0))] + full[1:]
+    assert f"at 1 of {len(facts.rows)} CGs ({full[0].cg_chord_percent:.1f}%)" in ff.snapshot_agreement_sentence(moved, facts)
+
+
+def test_steps_sentence():
+    assert ff.steps_sentence([(48, -0.05), (96, -0.050001)], 2e-6).startswith("The monodromy has converged")
+    assert "has not settled" in ff.steps_sentence([(48, -0.05), (96, -0.06)], 2e-6)

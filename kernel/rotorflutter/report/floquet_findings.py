@@ -156,3 +156,59 @@ def azimuth_sentence(psi_deg, sigma, floquet_sigma: float, speed_kt: float) -> s
     verdict = "grows" if floquet_sigma > 0 else "decays"
     return (f"At {speed_kt:.0f} kt {span}; averaged over the revolution by Floquet's theorem the least stable motion "
             f"{verdict}, σ = {floquet_sigma:+.3g} 1/s.")
+
+
+def _matches(snap, point) -> bool:
+    """A frozen-snapshot first instability and a p-method FlutterPoint (or None) say the same: both none, or the
+    same kind and the same speed within the facts' agreement rule (2% or 1 kt; from the lowest speed: kind only)."""
+    from ..studies.build_facts import AGREE_KT, AGREE_RELATIVE
+
+    if snap is None or point is None:
+        return snap is None and point is None
+    if snap.kind != point.kind:
+        return False
+    if snap.from_lowest:
+        return True
+    a, b = snap.forward_speed_kt, point.forward_speed_kt
+    return abs(a - b) <= max(AGREE_RELATIVE * max(a, b), AGREE_KT)
+
+
+def snapshot_agreement_sentence(full_sweeps, facts) -> str:
+    """How the full model's ψ = 90° snapshot column (the state space frozen, its rational lags unpolished) compares
+    with the p-method's first-instability table of the build's facts, at the CGs both have; and that the listing's
+    model's snapshot column has no second method here."""
+    from ..studies.build_facts import as_point
+
+    rows = {round(r.cg_chord_percent, 6): as_point(r.p) for r in facts.rows}
+    both = [(s.cg_chord_percent, s.snapshot, rows[round(s.cg_chord_percent, 6)]) for s in full_sweeps
+            if round(s.cg_chord_percent, 6) in rows]
+    tail = (" The listing's model's snapshot column is that state space alone: no second method checks it here "
+            "(the summary's table is of the full model).")
+    if not both:
+        return "No CG of this table is in the summary page's first-instability table, so no second method checks " \
+               "the snapshot column here." + tail
+    differ = [cg for cg, snap, pt in both if not _matches(snap, pt)]
+    if not differ:
+        return (f"For the full model the snapshot column agrees with the p-method's first-instability table of the "
+                f"summary page (the exact roots, with p-k beside them) "
+                f"{'at the one CG both have' if len(both) == 1 else f'at all {len(both)} CGs both have'}." + tail)
+    cgs = ", ".join(f"{cg:.1f}%" for cg in differ)
+    return (f"For the full model the snapshot column differs from the p-method's first-instability table of the "
+            f"summary page at {len(differ)} of {len(both)} CGs ({cgs}): the state space's rational approximation of "
+            f"Theodorsen's function is not exact there, and those rows are not flutter statements." + tail)
+
+
+def steps_sentence(rows, rk4_difference: float, tolerance: float = 1e-4) -> str:
+    """Whether the largest Floquet σ has settled in azimuth steps (``rows`` (steps, σ), the last change within
+    ``tolerance`` 1/s) and how far the Runge–Kutta integration is from the finest (1/s)."""
+    from .words import difference_text
+
+    change = abs(rows[-1][1] - rows[-2][1])
+    rk = difference_text(rk4_difference)
+    if change <= tolerance and rk4_difference <= tolerance:
+        return (f"The monodromy has converged in the number of azimuth steps (same speed and CG; the last doubling "
+                f"changes σ by {difference_text(change)} 1/s), and the Runge–Kutta integration differs from the "
+                f"finest exponential one by {rk} 1/s:")
+    return (f"The monodromy has not settled to {difference_text(tolerance)} 1/s here (the last doubling of the azimuth "
+            f"steps changes σ by {difference_text(change)} 1/s; Runge–Kutta differs by {rk} 1/s): read the "
+            f"chapter's σ to that accuracy only:")
