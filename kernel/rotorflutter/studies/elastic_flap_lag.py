@@ -1,0 +1,461 @@
+r"""Elastic flap–lag–torsion of a rotating uniform blade in hover, about its trim state (the problem of Hodges &
+Ormiston, NASA TN D-8192, 1976, whose text was not available to this project: the equations are derived here).
+
+The uniform beam of length L rotates at Ω about an axis e L inboard of its root (cantilevered, or hinged with root
+springs); s = r/L − e ∈ [0, 1] runs from the root, lengths are in L, time in 1/Ω (per rev), forces per length in
+m L Ω². Flap w (up), lag v (positive when the blade lags, against the rotation) and elastic twist φ (nose up) are
+expanded in Ritz functions: the non-rotating bending modes of the root condition (a hinged root adds the rigid mode
+s) for w and v, the clamped–free torsion modes sin((n − ½)πs) for φ.
+
+**Structure** (energies over m L³ Ω²). The principal bending stiffnesses EI₁ (flatwise) and EI₂ (edgewise), over
+m L⁴ Ω², turn with the local pitch Θ(s) = θ₀ + φ₀(s): with the curvature κ = (w″, v″) the flatwise and edgewise
+curvatures are w″ cos Θ + v″ sin Θ and w″ sin Θ − v″ cos Θ, so the bending energy is ½ κᵀ K(Θ) κ with
+:math:`K_{ww} = EI_1\cos^2\Theta + EI_2\sin^2\Theta`, :math:`K_{vv} = EI_1\sin^2\Theta + EI_2\cos^2\Theta`,
+:math:`K_{wv} = (EI_1 - EI_2)\sin\Theta\cos\Theta` (the elastic flap–lag coupling through the pitch; the whole
+blade is outboard of the pitch bearing, Ormiston & Hodges' R = 1). Expanded to second order in the perturbation,
+K(Θ + φ) adds the bending–torsion coupling :math:`\varphi\,\kappa_0^T K'(\Theta)\,\delta\kappa` and the torsion
+stiffness :math:`\tfrac12\varphi^2\kappa_0^T K''\kappa_0` (κ₀ the trim curvature): these are the (EI₂ − EI₁) terms
+of the moderate-deflection theory, the only bending–torsion terms kept. The centrifugal tension
+τ = ½(1 − s²) + e(1 − s) stiffens flap and lag alike; lag loses −m Ω² v (the in-plane component of the centrifugal
+pull), so a centre-hinged rigid lag mode has no centrifugal stiffness. Torsion has GJ, the polar inertia m k_m² and
+the propeller moment ½ k_m² sin²Θ (thin section: the flatwise radius of gyration is neglected), so its first
+rotating frequency at zero pitch is :math:`\nu_\phi^2 = 1 + GJ(\pi/2)^2/(m k_m^2 L^2\Omega^2)`. A hinged root adds
+series hub and blade root springs in (β, ζ) as in :mod:`rotorflutter.studies.rigid_flap_lag` (R there) and an
+optional lag damper.
+
+**Coriolis.** Flap shortens the blade's radial reach by u = −∫₀ˢ w′ δw′: about the trim slope w₀′ an element moves
+radially at u̇ = −∫₀ˢ w₀′ẇ′, and the in-plane Coriolis force 2 u̇ (a blade element moving inward leads) enters the
+lag equation; the lag velocity's radial Coriolis force −2 v̇ works through the same foreshortening in the flap
+equation. With :math:`P_{ji} = \int_0^1 \psi_j(s) \int_0^s w_0'\varphi_i'\,d\bar s\,ds` the pair is
+:math:`\pm 2P` — skew, so it does no work. (For the rigid blade w₀′ = β₀ this is the ∓2β₀ pair.)
+
+**Aerodynamics.** Quasi-steady strips as the rigid model's, per length over m L Ω²: with γ = ρ a c L⁴/(m L³/3),
+radius x = e + s, :math:`u_T = x - \dot v`, :math:`u_P = \lambda' + \dot w` (λ′ = λ(1 + e), the inflow in ΩL),
+:math:`F_w = \tfrac{\gamma}{6}(\Theta u_T^2 - u_Pu_T)` and :math:`F_v = \tfrac{\gamma}{6}(\Theta u_Pu_T - u_P^2 +
+\delta u_T^2)`, δ = c_d0/a; the twist φ enters the lift angle Θ + φ. Aerodynamic centre, elastic axis and centre of
+mass coincide at the quarter chord, so the circulatory lift has no moment about the axis; its pitch-rate part is kept
+(the three-quarter-chord point moves at (c/2)φ̇, so u_P loses (c̄/2)φ̇, c̄ = c/L), and so is Theodorsen's
+non-circulatory pitch damping about the quarter chord, −(π/8)ρc³U φ̇, which over m L² Ω² is
+:math:`-\tfrac{\pi\gamma\bar c^2}{24a}\,x\,\dot\phi`. Apparent-mass inertia and the wake (C(k) = 1) are left
+out.
+
+**Trim.** The steady flap, lag and twist balance the steady loads: uniform momentum inflow from the blade-element
+thrust (with the twist), the bending deflections from the loads at Θ(s) (linear, through K(Θ)), the twist from the
+propeller moment and the steady bending–torsion moment ½ κ₀ᵀK′κ₀, iterated to a fixed point.
+
+The perturbation about the trim is M q″ + C q′ + K q = 0 in the Ritz coordinates; its roots s (per rev) are the
+blade's. :func:`roots` labels each by the part (flap, lag or torsion) that holds most of its modal kinetic energy.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..structure.rotating import rotating_bending_frequencies
+from ..structure.shapes import beam_roots, bending_shape, torsion_shape
+from .rigid_flap_lag import FlapLagBlade, structural_stiffness
+
+_GX, _GW = np.polynomial.legendre.leggauss(120)
+_GX, _GW = 0.5 * (_GX + 1.0), 0.5 * _GW
+_IX, _IW = np.polynomial.legendre.leggauss(40)  # inner rule of the Coriolis integral on [s, 1]
+_IX, _IW = 0.5 * (_IX + 1.0), 0.5 * _IW
+
+PARTS = ("flap", "lag", "torsion")
+
+
+@dataclass(frozen=True)
+class ElasticBlade:
+    """The parameters of the elastic blade (see the module), all dimensionless.
+
+    Attributes
+    ----------
+    flap_stiffness, lag_stiffness : float
+        EI₁/(m L⁴ Ω²) and EI₂/(m L⁴ Ω²), the flatwise and edgewise stiffnesses (:func:`stiffness_for_frequencies`
+        gives them from the rotating frequencies).
+    torsion_frequency : float or None
+        ν_φ, the first rotating torsion frequency at zero pitch, per rev (> 1); None: no torsion degree of freedom.
+    torsion_inertia : float
+        k_m/L, the polar radius of gyration of the section over the beam length.
+    chord : float
+        c/L (the pitch-rate lift and damping; with σ it fixes the blade count N = σπ(1 + e)/c̄).
+    lock, solidity, lift_slope, drag : float
+        γ over the beam length, σ, a (per rad), c_d0.
+    root : {'cantilever', 'hinged'}
+        A hinged root has the rigid modes and the root springs ``root_springs`` (ν_β² − 1, ν_ζ² in the rigid
+        model's units, per rev² over I_b Ω²), shared between hub and blade by ``coupling`` R.
+    offset : float
+        e = r₀/L.
+    lag_damper : float
+        A hinged root's lag damper over I_b Ω.
+    """
+
+    flap_stiffness: float
+    lag_stiffness: float
+    torsion_frequency: float | None = None
+    torsion_inertia: float = 0.025
+    chord: float = np.pi / 40.0
+    lock: float = 5.0
+    solidity: float = 0.1
+    lift_slope: float = 2.0 * np.pi
+    drag: float = 0.01
+    root: str = "cantilever"
+    offset: float = 0.0
+    root_springs: tuple[float, float] = (0.0, 0.0)
+    coupling: float = 0.0
+    lag_damper: float = 0.0
+
+    def __post_init__(self):
+        checks = (("flap_stiffness", self.flap_stiffness >= 0.0, "0 or more"),
+                  ("lag_stiffness", self.lag_stiffness >= 0.0, "0 or more"),
+                  ("torsion_frequency", self.torsion_frequency is None or self.torsion_frequency > 1.0,
+                   "above 1 per rev (the propeller moment alone gives 1), or None"),
+                  ("torsion_inertia", self.torsion_inertia > 0.0, "above 0"),
+                  ("chord", self.chord > 0.0, "above 0"),
+                  ("lock", self.lock >= 0.0, "0 or more"), ("solidity", self.solidity > 0.0, "above 0"),
+                  ("lift_slope", self.lift_slope > 0.0, "above 0"), ("drag", self.drag >= 0.0, "0 or more"),
+                  ("root", self.root in ("cantilever", "hinged"), "'cantilever' or 'hinged'"),
+                  ("offset", self.offset >= 0.0, "0 or more"),
+                  ("coupling", 0.0 <= self.coupling <= 1.0, "from 0 to 1"),
+                  ("lag_damper", self.lag_damper >= 0.0, "0 or more"))
+        for name, ok, what in checks:
+            value = getattr(self, name)
+            if not ok or (isinstance(value, float) and not np.isfinite(value)):
+                raise ValueError(f"elastic flap–lag blade: {name} must be {what}, got {value!r}")
+        if self.root == "cantilever" and (any(self.root_springs) or self.lag_damper):
+            raise ValueError("elastic flap–lag blade: root springs and a lag damper need a hinged root")
+
+    @property
+    def torsion_stiffness(self) -> float:
+        """GJ/(m L⁴ Ω²) from ν_φ: (ν_φ² − 1) k_m²/(L² (π/2)²); 0 without torsion."""
+        if self.torsion_frequency is None:
+            return 0.0
+        return (self.torsion_frequency ** 2 - 1.0) * self.torsion_inertia ** 2 / (0.5 * np.pi) ** 2
+
+
+def stiffness_for_frequencies(flap_frequency: float, lag_frequency: float, offset: float = 0.0) -> tuple[float, float]:
+    """(EI₁, EI₂)/(m L⁴ Ω²) of the uniform cantilever whose first rotating flap and lag frequencies at zero pitch
+    are ``flap_frequency`` and ``lag_frequency`` (per rev): the lag frequency is the flap one of EI₂ less the
+    rotation, ν_ζ² = ν(EI₂)² − 1."""
+    def stiffness(nu):
+        if nu <= np.sqrt(1.0 + 1.5 * offset) * 1.0000001:
+            raise ValueError(f"a cantilever's first flap frequency exceeds √(1 + 3e/2) = "
+                             f"{np.sqrt(1 + 1.5 * offset):.4f}/rev; {nu:.4f}/rev asked")
+
+        def miss(log_k):  # the first rotating frequency per rev of EI/(mL⁴Ω²) = exp(log_k), less ν
+            lam = np.exp(-0.5 * log_k)
+            return rotating_bending_frequencies("cantilever", 1, lam, offset)[0] / lam - nu
+        return float(np.exp(brentq(miss, -14.0, 10.0, xtol=1e-14)))
+    return stiffness(flap_frequency), stiffness(np.sqrt(lag_frequency ** 2 + 1.0))
+
+
+def rigid_equivalent(rigid: FlapLagBlade) -> ElasticBlade:
+    """The elastic model of a rigid flap–lag blade: a centre-hinged root, the rigid model's springs and damper, no
+    torsion (with one flap and one lag function, :func:`roots` then gives the rigid model's roots)."""
+    return ElasticBlade(flap_stiffness=1.0, lag_stiffness=1.0, torsion_frequency=None, lock=rigid.lock,
+                        solidity=rigid.solidity, lift_slope=rigid.lift_slope, drag=rigid.drag, root="hinged",
+                        root_springs=(rigid.flap_frequency ** 2 - 1.0, rigid.lag_frequency ** 2),
+                        coupling=rigid.coupling, lag_damper=rigid.lag_damper)
+
+
+def _bending_basis(root: str, n: int, x):
+    """Shapes, slopes and curvatures (columns) of n bending functions at x; a hinged root's first is s."""
+    x = np.asarray(x, float)
+    if n == 0:
+        return [np.zeros((x.size, 0))] * 3
+    rigid = root == "hinged"
+    betas = beam_roots(root, n - rigid) if n - rigid > 0 else []
+    cols = [[bending_shape(root, b, x, derivative=d) for b in betas] for d in (0, 1, 2)]
+    if rigid:
+        cols[0].insert(0, x.copy())
+        cols[1].insert(0, np.ones_like(x))
+        cols[2].insert(0, np.zeros_like(x))
+    return [np.column_stack(c) if c else np.zeros((x.size, 0)) for c in cols]
+
+
+def _torsion_basis(n: int, x):
+    x = np.asarray(x, float)
+    return (np.column_stack([torsion_shape(k, x) for k in range(1, n + 1)]) if n else np.zeros((x.size, 0)),
+            np.column_stack([torsion_shape(k, x, 1) for k in range(1, n + 1)]) if n else np.zeros((x.size, 0)))
+
+
+def _pitch_stiffness(blade: ElasticBlade, theta):
+    """K(Θ), K′(Θ), K″(Θ) at each Θ: arrays (n, 2, 2) in (w″, v″)."""
+    e1, e2 = blade.flap_stiffness, blade.lag_stiffness
+    c2, s2 = np.cos(2 * theta), np.sin(2 * theta)
+    k = np.empty(theta.shape + (2, 2))
+    k[..., 0, 0] = 0.5 * (e1 + e2) + 0.5 * (e1 - e2) * c2
+    k[..., 1, 1] = 0.5 * (e1 + e2) - 0.5 * (e1 - e2) * c2
+    k[..., 0, 1] = k[..., 1, 0] = 0.5 * (e1 - e2) * s2
+    d = np.empty_like(k)
+    d[..., 0, 0], d[..., 1, 1] = -(e1 - e2) * s2, (e1 - e2) * s2
+    d[..., 0, 1] = d[..., 1, 0] = (e1 - e2) * c2
+    dd = np.empty_like(k)
+    dd[..., 0, 0], dd[..., 1, 1] = -2 * (e1 - e2) * c2, 2 * (e1 - e2) * c2
+    dd[..., 0, 1] = dd[..., 1, 0] = -2 * (e1 - e2) * s2
+    return k, d, dd
+
+
+@dataclass(frozen=True)
+class ElasticTrim:
+    """The hover trim: inflow λ (over ΩR), the Ritz coordinates of the steady flap, lag and twist, and the tip
+    values (flap and lag over L, twist in rad)."""
+
+    inflow: float
+    flap: np.ndarray
+    lag: np.ndarray
+    twist: np.ndarray
+    tip_flap: float
+    tip_lag: float
+    tip_twist: float
+
+
+def _inflow(blade, theta_x):
+    """Momentum inflow λ (over ΩR) for the pitch Θ at the Gauss points: 2λ² = C_T (blade-element thrust)."""
+    e = blade.offset
+    xr = (e + _GX) / (1.0 + e)
+    k = 0.5 * blade.solidity * blade.lift_slope / (1.0 + e)
+    b, c = k * np.sum(_GW * xr), k * np.sum(_GW * theta_x * xr ** 2)
+    s = np.sign(c)
+    return float(s * (-b + np.sqrt(b * b + 8.0 * abs(c))) / 4.0)
+
+
+class _Model:
+    """The Ritz matrices at one collective: built once, used for the trim and the perturbation."""
+
+    def __init__(self, blade: ElasticBlade, theta0: float, modes: tuple[int, int, int]):
+        nw, nv, nt = modes
+        if blade.torsion_frequency is None:
+            nt = 0
+        if nw < 1 or nv < 0 or nt < 0:
+            raise ValueError(f"elastic flap–lag blade: need at least one flap function (and none or more lag and "
+                             f"torsion functions), got {modes}")
+        self.blade, self.theta0, self.sizes = blade, float(theta0), (nw, nv, nt)
+        self.phi = _bending_basis(blade.root, nw, _GX)
+        self.psi = _bending_basis(blade.root, nv, _GX)
+        self.chi = _torsion_basis(nt, _GX)
+        self.x = blade.offset + _GX
+        self.tau = 0.5 * (1.0 - _GX ** 2) + blade.offset * (1.0 - _GX)
+
+    def integral(self, a, b, weight=1.0):
+        return (a * (_GW * weight)[:, None]).T @ b
+
+    def springs(self, theta0):
+        b = self.blade
+        if b.root != "hinged" or not any(b.root_springs):
+            return np.zeros((2, 2))
+        kb, kz = b.root_springs
+        if b.coupling == 0.0:
+            return np.diag([kb, kz]) / 3.0  # per rev² over I_b Ω², I_b = 1/3
+        rigid = FlapLagBlade(flap_frequency=np.sqrt(kb + 1.0), lag_frequency=np.sqrt(kz), coupling=b.coupling)
+        return structural_stiffness(rigid, theta0) / 3.0
+
+    def bending_stiffness(self, theta_x):
+        """The flap–lag stiffness (nw + nv square) at the pitch Θ(s)."""
+        k, _, _ = _pitch_stiffness(self.blade, theta_x)
+        (_, dp, cp), (ps, dq, cq) = self.phi, self.psi
+        kww = self.integral(cp, cp, k[:, 0, 0]) + self.integral(dp, dp, self.tau)
+        kvv = self.integral(cq, cq, k[:, 1, 1]) + self.integral(dq, dq, self.tau) - self.integral(ps, ps)
+        kwv = self.integral(cp, cq, k[:, 0, 1])
+        if self.blade.root == "hinged":
+            s = self.springs(self.theta0)
+            kww[0, 0] += s[0, 0]
+            if self.sizes[1]:
+                kvv[0, 0] += s[1, 1]
+                kwv[0, 0] += s[0, 1]
+        return np.block([[kww, kwv], [kwv.T, kvv]])
+
+    def trim(self, iterations: int = 100, tolerance: float = 1e-13) -> ElasticTrim:
+        b, nw, nv, nt = self.blade, *self.sizes
+        g6, delta = b.lock / 6.0, b.drag / b.lift_slope
+        (pp, _, cp), (ps, _, cq), (ch, dch) = self.phi, self.psi, self.chi
+        twist = np.zeros(nt)
+        gj, k2 = b.torsion_stiffness, b.torsion_inertia ** 2
+        for _ in range(iterations):
+            theta_x = self.theta0 + ch @ twist
+            lam = _inflow(b, theta_x)
+            lp = lam * (1.0 + b.offset)
+            f = np.concatenate([self.integral(pp, (theta_x * self.x ** 2 - lp * self.x)[:, None], g6)[:, 0],
+                                self.integral(ps, (theta_x * lp * self.x - lp ** 2 + delta * self.x ** 2)[:, None],
+                                              g6)[:, 0]])
+            q = np.linalg.solve(self.bending_stiffness(theta_x), f)
+            if nt == 0:
+                break
+            kappa = np.column_stack([cp @ q[:nw], cq @ q[nw:]])
+            _, d, _ = _pitch_stiffness(b, theta_x)
+            torque = 0.5 * k2 * np.sin(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
+            slope = k2 * np.cos(2 * theta_x)  # the propeller moment's, for a Newton step on the twist
+            kt = gj * self.integral(dch, dch) + self.integral(ch, ch, slope)
+            new = twist + np.linalg.solve(kt, -(gj * self.integral(dch, dch) @ twist
+                                                + self.integral(ch, torque[:, None])[:, 0]))
+            done = np.max(np.abs(new - twist)) < tolerance
+            twist = new
+            if done:
+                break
+        else:
+            raise RuntimeError("elastic flap–lag blade: the trim's twist did not converge")
+        one = np.ones(1)
+        tip = [(_bending_basis(b.root, nw, one)[0] @ q[:nw])[0], (_bending_basis(b.root, nv, one)[0] @ q[nw:])[0],
+               (_torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
+        return ElasticTrim(lam, q[:nw], q[nw:], twist, *map(float, tip))
+
+    def matrices(self, tr: ElasticTrim):
+        """(M, C, K) of the perturbation about the trim ``tr``."""
+        b, (nw, nv, nt) = self.blade, self.sizes
+        g6, delta = b.lock / 6.0, b.drag / b.lift_slope
+        (pp, dp, cp), (ps, dq, cq), (ch, dch) = self.phi, self.psi, self.chi
+        theta_x = self.theta0 + ch @ tr.twist
+        lp, x = tr.inflow * (1.0 + b.offset), self.x
+        n = nw + nv + nt
+        w, v, t = slice(0, nw), slice(nw, nw + nv), slice(nw + nv, n)
+        m = np.zeros((n, n))
+        m[w, w], m[v, v] = self.integral(pp, pp), self.integral(ps, ps)
+        m[t, t] = b.torsion_inertia ** 2 * self.integral(ch, ch)
+        k = np.zeros((n, n))
+        k[:nw + nv, :nw + nv] = self.bending_stiffness(theta_x)
+        c = np.zeros((n, n))
+        # Coriolis: P_ji = ∫ ψ_j(s) ∫₀ˢ w₀′ φ_i′ = ∫ w₀′(s) φ_i′(s) ∫ₛ¹ ψ_j  (by parts)
+        w0s = dp @ tr.flap
+        tail = np.empty((_GX.size, nv))
+        for i, s in enumerate(_GX):
+            xi = s + (1.0 - s) * _IX
+            tail[i] = (1.0 - s) * (_IW @ _bending_basis(b.root, nv, xi)[0])
+        p = self.integral(tail, dp, w0s)  # (nv, nw)
+        c[v, w] += 2.0 * p
+        c[w, v] -= 2.0 * p.T
+        # aerodynamics (quasi-steady strips)
+        c[w, w] += self.integral(pp, pp, g6 * x)
+        c[w, v] += self.integral(pp, ps, g6 * (2 * theta_x * x - lp))
+        c[v, v] += self.integral(ps, ps, g6 * (theta_x * lp + 2 * delta * x))
+        c[v, w] -= self.integral(ps, pp, g6 * (theta_x * x - 2 * lp))
+        if b.root == "hinged" and nv:
+            c[nw, nw] += b.lag_damper / 3.0
+        if nt:
+            kappa = np.column_stack([cp @ tr.flap, cq @ tr.lag])
+            _, d, dd = _pitch_stiffness(b, theta_x)
+            dk = np.einsum("nij,nj->ni", d, kappa)  # K′κ₀: the bending–torsion coupling per unit twist
+            k[w, t] = self.integral(cp, ch, dk[:, 0])
+            k[v, t] = self.integral(cq, ch, dk[:, 1])
+            k[t, w], k[t, v] = k[w, t].T, k[v, t].T
+            k[t, t] = (b.torsion_stiffness * self.integral(dch, dch)
+                       + self.integral(ch, ch, b.torsion_inertia ** 2 * np.cos(2 * theta_x)
+                                       + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)))
+            k[w, t] -= self.integral(pp, ch, g6 * x ** 2)  # the twist's lift, in flap and (tilted) in lag
+            k[v, t] -= self.integral(ps, ch, g6 * lp * x)
+            half = 0.5 * b.chord  # the pitch rate's lift (u_P loses (c̄/2)φ̇) and its damping moment
+            c[w, t] -= self.integral(pp, ch, g6 * half * x)
+            c[v, t] += self.integral(ps, ch, g6 * half * (theta_x * x - 2 * lp))
+            c[t, t] += self.integral(ch, ch, np.pi * b.lock * b.chord ** 2 / (24.0 * b.lift_slope) * x)
+        return m, c, k
+
+
+@dataclass(frozen=True)
+class ElasticRoots:
+    """The roots s (per rev) at one collective, sorted by frequency, with each root's kinetic-energy shares in
+    flap, lag and torsion (rows of ``shares``, columns as :data:`PARTS`)."""
+
+    theta0: float
+    roots: np.ndarray
+    shares: np.ndarray
+    trim: ElasticTrim
+
+    def part(self, i: int) -> str:
+        """'flap', 'lag' or 'torsion': the part holding most of root i's kinetic energy."""
+        return PARTS[int(np.argmax(self.shares[i]))]
+
+    def dominant(self, part: str) -> complex:
+        """The lowest-frequency root (non-negative frequency) whose energy is mostly ``part``."""
+        for i, r in enumerate(self.roots):
+            if r.imag >= -1e-12 and self.part(i) == part:
+                return complex(r)
+        raise ValueError(f"no root is mostly {part}")
+
+    @property
+    def growth(self) -> float:
+        """The largest real part, per rev (> 0: unstable)."""
+        return float(self.roots.real.max())
+
+
+def state_matrix(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)):
+    """(A, trim) with A the first-order state matrix of x = (q, q′) at collective θ₀ (rad)."""
+    model = _Model(blade, theta0, tuple(modes))
+    tr = model.trim()
+    m, c, k = model.matrices(tr)
+    n = m.shape[0]
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    a[n:, :n] = -np.linalg.solve(m, k)
+    a[n:, n:] = -np.linalg.solve(m, c)
+    return a, tr, model.sizes, m
+
+
+def roots(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)) -> ElasticRoots:
+    """The roots per rev at collective θ₀ (rad) with ``modes`` = (flap, lag, torsion) Ritz functions."""
+    a, tr, (nw, nv, nt), m = state_matrix(blade, theta0, modes)
+    w, vec = np.linalg.eig(a)
+    n = nw + nv + nt
+    vel = vec[n:]  # the modal velocities' kinetic energy, part by part
+    blocks = (slice(0, nw), slice(nw, nw + nv), slice(nw + nv, n))
+    energy = np.array([np.real(np.einsum("in,ij,jn->n", vel[b].conj(), m[b, b], vel[b])) for b in blocks]).T
+    shares = energy / np.maximum(energy.sum(axis=1, keepdims=True), 1e-300)
+    order = np.lexsort((w.real, w.imag))
+    return ElasticRoots(float(theta0), w[order], shares[order], tr)
+
+
+def lag_damping_ratio(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)) -> float:
+    """The damping ratio −Re s/|s| of the lowest lag-dominated root at collective θ₀ (rad)."""
+    s = roots(blade, theta0, modes).dominant("lag")
+    return float(-s.real / abs(s))
+
+
+def lag_branch(blade: ElasticBlade, collectives, modes=(5, 5, 3)):
+    """Follow the first lag mode from zero pitch through the collectives (rad, ascending from 0): at each step the
+    root nearest the last one. Returns (roots, shares) along the branch — the branch keeps its identity where its
+    energy turns mostly to flap (the labels of :meth:`ElasticRoots.part` name what dominates at each point)."""
+    thetas = np.asarray(collectives, float)
+    if thetas.size == 0 or thetas[0] != 0.0 or np.any(np.diff(thetas) <= 0):
+        raise ValueError("lag_branch: the collectives must start at 0 and ascend")
+    out, shares, last = [], [], None
+    for th in thetas:
+        r = roots(blade, th, modes)
+        upper = np.flatnonzero(r.roots.imag >= -1e-12)
+        if last is None:
+            i = upper[[r.part(j) for j in upper].index("lag")]
+        else:
+            i = upper[np.argmin(np.abs(r.roots[upper] - last))]
+        last = r.roots[i]
+        out.append(complex(last))
+        shares.append(r.shares[i])
+    return np.array(out), np.array(shares)
+
+
+def from_blade(blade, drag: float = 0.01, lag_damper: float = 0.0, lift_slope: float = 2.0 * np.pi,
+               torsion: bool = True) -> ElasticBlade:
+    """The elastic blade of a blade file's uniform blade (hinge-to-tip beam L = R − e): EI₁, EI₂ = the file's
+    ``flap_stiffness``, ``lag_stiffness`` over m L⁴ Ω²; a hinged file is hinged in flap and lag at its hinge offset
+    (no springs; an optional lag damper over I_b Ω), a cantilevered one clamped in both; ν_φ from GJ and I_α with
+    the torsion root clamped (a control spring is not modelled here); k_m = √(I_α/m); γ over L; σ from the blade
+    count. A one-line error where the file has no lag stiffness or no rotor."""
+    from .rigid_flap_lag import DEFAULT_BLADES
+
+    if blade.lag_stiffness is None:
+        raise ValueError(f"{blade.source}: lag_stiffness is not given, so the blade has no lag to model (give EIyy, "
+                         "the in-plane bending stiffness, in N·m² or lbf·in²)")
+    length = blade.radius - blade.hinge_offset
+    if blade.rotor_speed <= 0 or length <= 0:
+        raise ValueError(f"{blade.source}: the elastic flap–lag blade needs a rotor (rotor_speed above 0) and a "
+                         "span from the hinge to the tip")
+    scale = blade.mass_per_length * length ** 4 * blade.rotor_speed ** 2
+    k_m = np.sqrt(blade.pitch_inertia / blade.mass_per_length)
+    nu_phi = np.sqrt(1.0 + blade.torsional_stiffness * (0.5 * np.pi) ** 2
+                     / (blade.pitch_inertia * length ** 2 * blade.rotor_speed ** 2))
+    n = blade.blade_count or DEFAULT_BLADES
+    lock = 3.0 * blade.air_density * lift_slope * blade.chord * length / blade.mass_per_length
+    return ElasticBlade(flap_stiffness=float(blade.flap_stiffness / scale),
+                        lag_stiffness=float(blade.lag_stiffness / scale),
+                        torsion_frequency=float(nu_phi) if torsion else None, torsion_inertia=float(k_m / length),
+                        chord=float(blade.chord / length), lock=float(lock),
+                        solidity=float(n * blade.chord / (np.pi * blade.radius)), lift_slope=float(lift_slope),
+                        drag=float(drag), root=blade.root, offset=float(blade.hinge_offset / length),
+                        lag_damper=float(lag_damper) if blade.root == "hinged" else 0.0)
