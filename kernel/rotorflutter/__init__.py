@@ -49,7 +49,8 @@ _SUBMODULES = {name: "." + name for name in ("aero", "analysis", "atmosphere", "
                                              "studies")}
 _SUBMODULES.update({"bladefile": ".io.bladefile", "units": ".io.units", "plotting": ".book.plotting",
                     "report": ".book.report", "typical_section": ".studies.typical_section",
-                    "rigid_flap": ".studies.rigid_flap", "rigid_flap_lag": ".studies.rigid_flap_lag"})
+                    "rigid_flap": ".studies.rigid_flap", "rigid_flap_lag": ".studies.rigid_flap_lag",
+                    "elastic_flap_lag": ".studies.elastic_flap_lag"})
 
 __all__ = sorted(_WHERE)
 

@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.linalg import eigh
+from scipy.optimize import brentq
 
 from .shapes import _check_root, beam_roots, bending_shape, southwell_factor
 
@@ -240,3 +241,18 @@ def southwell_first_order(root: str, n_modes: int, rotation_parameter: float, of
     k = np.array([southwell_factor(root, b, offset_ratio) for b in beta])
     return np.sqrt(beta**4 + k * float(rotation_parameter) ** 2)
 
+
+def stiffness_for_frequencies(flap_frequency: float, lag_frequency: float, offset: float = 0.0) -> tuple[float, float]:
+    """(EI₁, EI₂)/(m L⁴ Ω²) of the uniform cantilever whose first rotating flap and lag frequencies at zero pitch
+    are ``flap_frequency`` and ``lag_frequency`` (per rev): the lag frequency is the flap one of EI₂ less the
+    rotation, ν_ζ² = ν(EI₂)² − 1."""
+    def stiffness(nu):
+        if nu <= np.sqrt(1.0 + 1.5 * offset) * 1.0000001:
+            raise ValueError(f"a cantilever's first flap frequency exceeds √(1 + 3e/2) = "
+                             f"{np.sqrt(1 + 1.5 * offset):.4f}/rev; {nu:.4f}/rev asked")
+
+        def miss(log_k):  # the first rotating frequency per rev of EI/(mL⁴Ω²) = exp(log_k), less ν
+            lam = np.exp(-0.5 * log_k)
+            return rotating_bending_frequencies("cantilever", 1, lam, offset)[0] / lam - nu
+        return float(np.exp(brentq(miss, -14.0, 10.0, xtol=1e-14)))
+    return stiffness(flap_frequency), stiffness(np.sqrt(lag_frequency ** 2 + 1.0))

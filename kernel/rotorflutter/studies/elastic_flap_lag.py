@@ -51,10 +51,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
-from ..structure.rotating import rotating_bending_frequencies
-from ..structure.shapes import beam_roots, bending_shape, torsion_shape
+from ..structure.ritz_bases import bending_basis, torsion_basis, turned_stiffness
+from ..structure.rotating import stiffness_for_frequencies  # noqa: F401  (the blade's EI from its frequencies)
 from .rigid_flap_lag import FlapLagBlade, structural_stiffness
 
 _GX, _GW = np.polynomial.legendre.leggauss(120)
@@ -134,22 +133,6 @@ class ElasticBlade:
         return (self.torsion_frequency ** 2 - 1.0) * self.torsion_inertia ** 2 / (0.5 * np.pi) ** 2
 
 
-def stiffness_for_frequencies(flap_frequency: float, lag_frequency: float, offset: float = 0.0) -> tuple[float, float]:
-    """(EI₁, EI₂)/(m L⁴ Ω²) of the uniform cantilever whose first rotating flap and lag frequencies at zero pitch
-    are ``flap_frequency`` and ``lag_frequency`` (per rev): the lag frequency is the flap one of EI₂ less the
-    rotation, ν_ζ² = ν(EI₂)² − 1."""
-    def stiffness(nu):
-        if nu <= np.sqrt(1.0 + 1.5 * offset) * 1.0000001:
-            raise ValueError(f"a cantilever's first flap frequency exceeds √(1 + 3e/2) = "
-                             f"{np.sqrt(1 + 1.5 * offset):.4f}/rev; {nu:.4f}/rev asked")
-
-        def miss(log_k):  # the first rotating frequency per rev of EI/(mL⁴Ω²) = exp(log_k), less ν
-            lam = np.exp(-0.5 * log_k)
-            return rotating_bending_frequencies("cantilever", 1, lam, offset)[0] / lam - nu
-        return float(np.exp(brentq(miss, -14.0, 10.0, xtol=1e-14)))
-    return stiffness(flap_frequency), stiffness(np.sqrt(lag_frequency ** 2 + 1.0))
-
-
 def rigid_equivalent(rigid: FlapLagBlade) -> ElasticBlade:
     """The elastic model of a rigid flap–lag blade: a centre-hinged root, the rigid model's springs and damper, no
     torsion (with one flap and one lag function, :func:`roots` then gives the rigid model's roots)."""
@@ -157,44 +140,6 @@ def rigid_equivalent(rigid: FlapLagBlade) -> ElasticBlade:
                         solidity=rigid.solidity, lift_slope=rigid.lift_slope, drag=rigid.drag, root="hinged",
                         root_springs=(rigid.flap_frequency ** 2 - 1.0, rigid.lag_frequency ** 2),
                         coupling=rigid.coupling, lag_damper=rigid.lag_damper)
-
-
-def _bending_basis(root: str, n: int, x):
-    """Shapes, slopes and curvatures (columns) of n bending functions at x; a hinged root's first is s."""
-    x = np.asarray(x, float)
-    if n == 0:
-        return [np.zeros((x.size, 0))] * 3
-    rigid = root == "hinged"
-    betas = beam_roots(root, n - rigid) if n - rigid > 0 else []
-    cols = [[bending_shape(root, b, x, derivative=d) for b in betas] for d in (0, 1, 2)]
-    if rigid:
-        cols[0].insert(0, x.copy())
-        cols[1].insert(0, np.ones_like(x))
-        cols[2].insert(0, np.zeros_like(x))
-    return [np.column_stack(c) if c else np.zeros((x.size, 0)) for c in cols]
-
-
-def _torsion_basis(n: int, x):
-    x = np.asarray(x, float)
-    return (np.column_stack([torsion_shape(k, x) for k in range(1, n + 1)]) if n else np.zeros((x.size, 0)),
-            np.column_stack([torsion_shape(k, x, 1) for k in range(1, n + 1)]) if n else np.zeros((x.size, 0)))
-
-
-def _pitch_stiffness(blade: ElasticBlade, theta):
-    """K(Θ), K′(Θ), K″(Θ) at each Θ: arrays (n, 2, 2) in (w″, v″)."""
-    e1, e2 = blade.flap_stiffness, blade.lag_stiffness
-    c2, s2 = np.cos(2 * theta), np.sin(2 * theta)
-    k = np.empty(theta.shape + (2, 2))
-    k[..., 0, 0] = 0.5 * (e1 + e2) + 0.5 * (e1 - e2) * c2
-    k[..., 1, 1] = 0.5 * (e1 + e2) - 0.5 * (e1 - e2) * c2
-    k[..., 0, 1] = k[..., 1, 0] = 0.5 * (e1 - e2) * s2
-    d = np.empty_like(k)
-    d[..., 0, 0], d[..., 1, 1] = -(e1 - e2) * s2, (e1 - e2) * s2
-    d[..., 0, 1] = d[..., 1, 0] = (e1 - e2) * c2
-    dd = np.empty_like(k)
-    dd[..., 0, 0], dd[..., 1, 1] = -2 * (e1 - e2) * c2, 2 * (e1 - e2) * c2
-    dd[..., 0, 1] = dd[..., 1, 0] = -2 * (e1 - e2) * s2
-    return k, d, dd
 
 
 @dataclass(frozen=True)
@@ -232,9 +177,9 @@ class _Model:
             raise ValueError(f"elastic flap–lag blade: need at least one flap function (and none or more lag and "
                              f"torsion functions), got {modes}")
         self.blade, self.theta0, self.sizes = blade, float(theta0), (nw, nv, nt)
-        self.phi = _bending_basis(blade.root, nw, _GX)
-        self.psi = _bending_basis(blade.root, nv, _GX)
-        self.chi = _torsion_basis(nt, _GX)
+        self.phi = bending_basis(blade.root, nw, _GX)
+        self.psi = bending_basis(blade.root, nv, _GX)
+        self.chi = torsion_basis(nt, _GX)
         self.x = blade.offset + _GX
         self.tau = 0.5 * (1.0 - _GX ** 2) + blade.offset * (1.0 - _GX)
 
@@ -253,7 +198,7 @@ class _Model:
 
     def bending_stiffness(self, theta_x):
         """The flap–lag stiffness (nw + nv square) at the pitch Θ(s)."""
-        k, _, _ = _pitch_stiffness(self.blade, theta_x)
+        k, _, _ = turned_stiffness(self.blade.flap_stiffness, self.blade.lag_stiffness, theta_x)
         (_, dp, cp), (ps, dq, cq) = self.phi, self.psi
         kww = self.integral(cp, cp, k[:, 0, 0]) + self.integral(dp, dp, self.tau)
         kvv = self.integral(cq, cq, k[:, 1, 1]) + self.integral(dq, dq, self.tau) - self.integral(ps, ps)
@@ -283,7 +228,7 @@ class _Model:
             if nt == 0:
                 break
             kappa = np.column_stack([cp @ q[:nw], cq @ q[nw:]])
-            _, d, _ = _pitch_stiffness(b, theta_x)
+            _, d, _ = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
             torque = 0.5 * k2 * np.sin(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
             slope = k2 * np.cos(2 * theta_x)  # the propeller moment's, for a Newton step on the twist
             kt = gj * self.integral(dch, dch) + self.integral(ch, ch, slope)
@@ -296,15 +241,15 @@ class _Model:
         else:
             raise RuntimeError("elastic flap–lag blade: the trim's twist did not converge")
         one = np.ones(1)
-        tip = [(_bending_basis(b.root, nw, one)[0] @ q[:nw])[0], (_bending_basis(b.root, nv, one)[0] @ q[nw:])[0],
-               (_torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
+        tip = [(bending_basis(b.root, nw, one)[0] @ q[:nw])[0], (bending_basis(b.root, nv, one)[0] @ q[nw:])[0],
+               (torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
         return ElasticTrim(lam, q[:nw], q[nw:], twist, *map(float, tip))
 
     def matrices(self, tr: ElasticTrim):
         """(M, C, K) of the perturbation about the trim ``tr``."""
         b, (nw, nv, nt) = self.blade, self.sizes
         g6, delta = b.lock / 6.0, b.drag / b.lift_slope
-        (pp, dp, cp), (ps, dq, cq), (ch, dch) = self.phi, self.psi, self.chi
+        (pp, dp, cp), (ps, _, cq), (ch, dch) = self.phi, self.psi, self.chi
         theta_x = self.theta0 + ch @ tr.twist
         lp, x = tr.inflow * (1.0 + b.offset), self.x
         n = nw + nv + nt
@@ -320,7 +265,7 @@ class _Model:
         tail = np.empty((_GX.size, nv))
         for i, s in enumerate(_GX):
             xi = s + (1.0 - s) * _IX
-            tail[i] = (1.0 - s) * (_IW @ _bending_basis(b.root, nv, xi)[0])
+            tail[i] = (1.0 - s) * (_IW @ bending_basis(b.root, nv, xi)[0])
         p = self.integral(tail, dp, w0s)  # (nv, nw)
         c[v, w] += 2.0 * p
         c[w, v] -= 2.0 * p.T
@@ -333,7 +278,7 @@ class _Model:
             c[nw, nw] += b.lag_damper / 3.0
         if nt:
             kappa = np.column_stack([cp @ tr.flap, cq @ tr.lag])
-            _, d, dd = _pitch_stiffness(b, theta_x)
+            _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
             dk = np.einsum("nij,nj->ni", d, kappa)  # K′κ₀: the bending–torsion coupling per unit twist
             k[w, t] = self.integral(cp, ch, dk[:, 0])
             k[v, t] = self.integral(cq, ch, dk[:, 1])
