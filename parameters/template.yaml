@@ -44,11 +44,21 @@ mass_per_length: 0.00164167 lbf*s**2/in**2
 # flap stiffness EI: [mass]*[length]**3/[time]**2 (N·m²); required. Flap bending (EIxx of the listing).
 flap_stiffness: 2.27859e7 lbf*in**2
 
-# lag stiffness EIyy: [mass]*[length]**3/[time]**2 (N·m²); optional, default none. The lag (in-plane) modes in
-#   vacuum of the chapter 'Flap and lag' (rotorflutter.studies.lag_modes); not by the flutter model, which has
-#   flap bending and torsion, no lag bending (the listing reads EIyy); refused as a column of a spanwise
-#   table.
+# lag stiffness EIyy: [mass]*[length]**3/[time]**2 (N·m²); optional, default none. Lag bending in the flap–lag
+#   chapters: the lag modes in vacuum (rotorflutter.studies.lag_modes, rotorflutter modes) and the elastic
+#   flap–lag–torsion blade in hover (rotorflutter.studies.elastic_flap_lag, rotorflutter flap-lag); not by the
+#   flutter model, which has flap bending and torsion, no lag (the listing reads EIyy); refused as a column of
+#   a spanwise table.
 # lag_stiffness: 7.71261e8 lbf*in**2
+
+# lag damper c_ζ: [mass]*[length]**2/[time] (N·m·s/rad); optional, default none (no damper). A hinged blade's
+#   lag damper (its moment −c_ζ ζ̇ about the lag hinge, at the flap hinge) in the flap–lag chapters
+#   (rotorflutter.studies.rigid_flap_lag, elastic_flap_lag); needs root: hinged.
+# lag_damper: 4000 N*m*s/rad
+
+# lag spring K_ζ: [mass]*[length]**2/[time]**2 (N·m/rad); optional, default none (a free lag hinge). A hinged
+#   blade's lag spring about the lag hinge in the flap–lag chapters; needs root: hinged.
+# lag_spring: 0 N*m/rad
 
 # torsional stiffness GJ: [mass]*[length]**3/[time]**2 (N·m²); required. Torsion.
 torsional_stiffness: 2.467909e7 lbf*in**2
@@ -97,6 +107,15 @@ altitude: 0 ft
 # thrust coefficient C_T: number; optional; not with inflow_ratio. The hover inflow ratio λ = √(C_T/2), as
 #   inflow_ratio.
 # thrust_coefficient: 0.005
+
+# profile drag coefficient c_d0: number; optional, default 0.01. The in-plane drag (lag damping, steady lag)
+#   of the flap–lag chapters' models.
+# profile_drag: 0.01
+
+# collective pitch θ₀: [angle] (rad); optional, default none (the flap–lag chapters sweep it). The hover
+#   operating point of the flap–lag chapters (trim: momentum inflow, coning, lag and twist); the flutter model
+#   is about the undeflected blade and does not use it.
+# collective_pitch: 8 deg
 
 # spanwise table: table; optional, default none (uniform). The full model's Ritz structure and strips
 #   integrate it (columns below); the listing's model refuses it. Columns: radius, mass_per_length,

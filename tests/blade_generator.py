@@ -93,6 +93,7 @@ UNITS = {
         "mass_per_length": ("kg/m", 1.0), "flap_stiffness": ("N*m**2", 1.0), "lag_stiffness": ("N*m**2", 1.0),
         "torsional_stiffness": ("N*m**2", 1.0), "pitch_inertia": ("kg*m**2/m", 1.0),
         "control_stiffness": ("N*m/rad", 1.0), "altitude": ("m", 1.0), "air_density": ("kg/m**3", 1.0),
+        "lag_damper": ("N*m*s/rad", 1.0), "lag_spring": ("N*m/rad", 1.0), "collective_pitch": ("deg", math.pi / 180),
     },
     False: {  # imperial, as the thesis' listing
         "radius": ("in", _IN), "hinge_offset": ("in", _IN), "chord": ("in", _IN),
@@ -100,6 +101,8 @@ UNITS = {
         "lag_stiffness": ("lbf*in**2", _LBF * _IN**2), "torsional_stiffness": ("lbf*in**2", _LBF * _IN**2),
         "pitch_inertia": ("lbf*s**2*in/in", _LBF), "control_stiffness": ("lbf*in/rad", _LBF * _IN),
         "altitude": ("ft", _FT), "air_density": ("slug/ft**3", _LBF / _FT**4),
+        "lag_damper": ("lbf*in*s/rad", _LBF * _IN), "lag_spring": ("lbf*in/rad", _LBF * _IN),
+        "collective_pitch": ("deg", math.pi / 180),
     },
 }
 _ROTOR_SPEED_UNITS = {"rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0}
@@ -344,11 +347,13 @@ def _lock_number(q) -> float:
 
 
 _ORDER = ("radius", "hinge_offset", "chord", "rotor_speed", "mass_per_length", "flap_stiffness", "lag_stiffness",
-          "torsional_stiffness", "pitch_inertia", "control_stiffness")
+          "torsional_stiffness", "pitch_inertia", "control_stiffness", "lag_damper", "lag_spring", "collective_pitch")
 _COMMENTS = {"radius": "R", "hinge_offset": "flap hinge (root) offset e", "chord": "c", "rotor_speed": "Omega",
              "mass_per_length": "m", "flap_stiffness": "EI flap", "lag_stiffness": "EI lag (recorded only)",
              "torsional_stiffness": "GJ", "pitch_inertia": "I_alpha about the EA, per length",
-             "control_stiffness": "torsional spring of the control system at the root"}
+             "control_stiffness": "torsional spring of the control system at the root",
+             "lag_damper": "about the lag hinge (at the flap hinge)", "lag_spring": "about the lag hinge",
+             "collective_pitch": "hover operating point of the flap-lag models"}
 
 
 def _mapping(name, root, q, numbers, count, csv_name, rows):
@@ -382,6 +387,8 @@ def _yaml_text(seed, name, description, root, q, numbers, count, csv_name):
         if key == "rotor_speed":
             lines.append(f"blade_count: {count}")
     lines.append(f"elastic_axis: {numbers['elastic_axis']}".ljust(48) + "# semichords aft of mid-chord")
+    if "profile_drag" in numbers:
+        lines.append(f"profile_drag: {numbers['profile_drag']}".ljust(48) + "# c_d0 of the flap-lag models")
     if "cg_chord_percent" in numbers:
         lines.append(f"cg_chord_percent: {numbers['cg_chord_percent']}".ljust(48) + "# the blade's own CG, % chord")
     else:
@@ -392,6 +399,32 @@ def _yaml_text(seed, name, description, root, q, numbers, count, csv_name):
     if csv_name is not None:
         lines += ["spanwise:", f"  csv: {csv_name}", f"  source: {_TABLE_SOURCE}"]
     return "\n".join(lines) + "\n"
+
+
+def _flap_lag_data(seed, q, numbers, hinged, si):
+    """The flap–lag models' keys, drawn from their own generator (``default_rng([seed, 31])``) so that the blades
+    of earlier seeds stay as they were: c_d0 0.008–0.012 and a collective pitch of 4–12° (each half the time); a
+    hinged blade with a lag stiffness has, half the time, a lag damper of 0.02–0.2 I_b Ω and, a third of the
+    time, a lag spring of up to 0.2 I_b Ω² (I_b = m L³/3 over the hinge-to-tip span L)."""
+    rng = np.random.default_rng([seed, 31])
+    units = UNITS[si]
+    draws = rng.random(4)
+    if draws[0] < 0.5:
+        numbers["profile_drag"] = f"{rng.uniform(0.008, 0.012):.4f}"
+    if draws[1] < 0.5:
+        unit, factor = units["collective_pitch"]
+        q["collective_pitch"] = _Quantity(math.radians(rng.uniform(4.0, 12.0)), unit, factor, 4)
+    if not hinged or "lag_stiffness" not in q:
+        return
+    span = q["radius"].si - q["hinge_offset"].si
+    omega = q["rotor_speed"].si
+    inertia = q["mass_per_length"].si * span ** 3 / 3.0
+    if draws[2] < 0.5:
+        unit, factor = units["lag_damper"]
+        q["lag_damper"] = _Quantity(rng.uniform(0.02, 0.2) * inertia * omega, unit, factor, 5)
+    if draws[3] < 1.0 / 3.0:
+        unit, factor = units["lag_spring"]
+        q["lag_spring"] = _Quantity(rng.uniform(0.0, 0.2) * inertia * omega ** 2, unit, factor, 5)
 
 
 def _csv_text(rows) -> str:
@@ -438,8 +471,11 @@ def generate_blade(seed: int) -> GeneratedBlade:
         break
     else:
         raise RuntimeError(f"no plausible blade in {MAX_ATTEMPTS} draws for seed {seed}")
+    _flap_lag_data(seed, q, numbers, hinged, si)
     values = {key: q[key].si for key in _ORDER if key in q}
     values.update(elastic_axis=float(numbers["elastic_axis"]), cg_offset=cg_offset, blade_count=count, root=root)
+    if "profile_drag" in numbers:
+        values["profile_drag"] = float(numbers["profile_drag"])
     altitude = q["altitude"].si if "altitude" in q else None
     values["air_density"] = q["air_density"].si if "air_density" in q else float(isa_density(altitude))
     stem = f"generated_blade_{seed}"

@@ -63,6 +63,13 @@ class Blade:
     inflow_ratio : float, optional
         Mean induced inflow ratio λ = v_i/(ΩR) of the rotor in hover, for Loewy's returning
         wake (from the file's ``inflow_ratio`` or ``thrust_coefficient``, λ = √(C_T/2)).
+    lag_damper, lag_spring : float, optional
+        A hinged blade's lag damper (N·m·s/rad) and lag spring (N·m/rad) about its lag hinge (at the flap hinge),
+        for the flap–lag models (:mod:`rotorflutter.studies.rigid_flap_lag`, :mod:`~rotorflutter.studies.elastic_flap_lag`).
+    profile_drag : float
+        Profile drag coefficient c_d0 of the flap–lag models' in-plane forces (0.01 unless the file gives it).
+    collective_pitch : float, optional
+        Collective pitch θ₀, rad: the flap–lag models' hover operating point (not used by the flutter model).
     blade_count : int, optional
         Number of blades (recorded).
     source : str
@@ -92,6 +99,10 @@ class Blade:
     root_cutout: float = 0.0
     speed_of_sound: float = 340.294
     inflow_ratio: float | None = None
+    lag_damper: float | None = None
+    lag_spring: float | None = None
+    profile_drag: float = 0.01
+    collective_pitch: float | None = None
     source: str = field(default="<memory>", compare=False)
     spanwise: object = field(default=None, compare=False, repr=False)
 

@@ -21,9 +21,10 @@ PLAUSIBLE = {k: PROPERTIES[k].bounds for k in QUANTITIES}
 #: SI units of the bounded fields, for messages.
 SI_UNITS = {k: PROPERTIES[k].unit for k in QUANTITIES if k != "altitude"}
 #: Dimensionless fields of a :class:`~rotorflutter.blade.Blade` and their ranges.
-NUMBER_RANGES = {k: PROPERTIES[k].bounds for k in ("elastic_axis", "cg_offset", "inflow_ratio")}
+NUMBER_RANGES = {k: PROPERTIES[k].bounds for k in ("elastic_axis", "cg_offset", "inflow_ratio", "profile_drag")}
 #: Fields that may be None.
-OPTIONAL = ("lag_stiffness", "control_stiffness", "inflow_ratio", "blade_count")
+OPTIONAL = ("lag_stiffness", "control_stiffness", "inflow_ratio", "blade_count", "lag_damper", "lag_spring",
+            "collective_pitch")
 #: Largest plausible natural frequency of a blade, rad/s (about 160 kHz); beyond it the eigen solvers lose accuracy.
 MAX_FREQUENCY = 1e6
 #: Hinge offset as a fraction of the radius: an error from (rotors have 2-7 %, hingeless equivalents up to
@@ -81,6 +82,9 @@ def check_blade(b) -> None:
                                       or not 1 <= b.blade_count <= MAX_BLADE_COUNT):
         raise _err(src, "blade_count", f"expected a whole number of blades, 1 to {MAX_BLADE_COUNT}, got "
                                        f"{_short(b.blade_count)}")
+    for key in ("lag_damper", "lag_spring"):
+        if getattr(b, key) is not None and b.root != "hinged":
+            raise _err(src, key, "a lag damper or spring sits on a lag hinge: it needs root: hinged")
     if b.root == "hinged" and b.rotor_speed == 0:
         raise _err(src, "rotor_speed", "a hinged blade needs a rotor speed above 0: without rotation its flap about "
                                        "the hinge has no stiffness (a fixed wing is 'root: cantilever')")

@@ -31,6 +31,8 @@ _NUMBERS = {k: _PROPERTIES[k].bounds for k in _NUMBER_KEYS}
 _TEXT = {k for k in FILE_KEYS if _PROPERTIES[k].kind == "text"}
 _INTEGERS = {k for k in FILE_KEYS if _PROPERTIES[k].kind == "integer"}
 KNOWN = set(FILE_KEYS)
+#: The units an angle (the collective pitch) may be given in.
+_ANGLE_UNITS = ("radian", "degree", "milliradian", "arcminute", "arcsecond")
 
 
 def _quantity(path, key, raw):
@@ -51,11 +53,15 @@ def _quantity(path, key, raw):
     if not math.isfinite(mag):
         raise _err(path, key, f"expected a finite value (e.g. '{example}'), got {_show.repr(text)}")
     try:
-        dimensionless, right = q.dimensionless, q.check(dim)
+        dimensionless, right = q.dimensionless, (dim == "[angle]" or q.check(dim))
         radians = key != "rotor_speed" or "radian" in str(q.to_root_units().units)
     except Exception as exc:  # offset units (degC) and the like
         raise _err(path, key, f"expected units of {dim} (e.g. '{example}'), got {text!r}: "
                               f"{exc.__class__.__name__}") from None
+    if dim == "[angle]":  # pint counts angles as dimensionless: ask for an angle's unit (rad, deg)
+        if not dimensionless or str(q.units) not in _ANGLE_UNITS:
+            raise _err(path, key, f"expected an angle with its unit (e.g. '{example}' or '0.14 rad'), got {text!r}")
+        dimensionless, right = False, True
     if dimensionless and dim != "1/[time]":
         raise _err(path, key, f"expected units of {dim} (e.g. '{example}'), got {text!r} with no units")
     if not right:
@@ -173,6 +179,11 @@ def parse_blade(data, path: str = "<blade>") -> Blade:
         inflow = hover_inflow_ratio(_number(path, "thrust_coefficient", data["thrust_coefficient"]))
     if q.get("root_cutout", 0.0) >= q["radius"]:
         raise _err(path, "root_cutout", f"expected less than the radius ({data['radius']}), got {data['root_cutout']!r}")
+    for key in ("lag_damper", "lag_spring"):
+        if key in data and root != "hinged":
+            raise _err(path, key, "a lag damper or spring sits on a lag hinge: it needs root: hinged (a "
+                                  "cantilevered blade bends in lag from its clamp)")
+    drag = _number(path, "profile_drag", data["profile_drag"]) if "profile_drag" in data else 0.01
     count = data.get("blade_count")
     if count is not None and (isinstance(count, bool) or not isinstance(count, int) or count < 1):
         raise _err(path, "blade_count", f"expected a positive integer, got {_show.repr(count)}")
@@ -184,7 +195,8 @@ def parse_blade(data, path: str = "<blade>") -> Blade:
         torsional_stiffness=q["torsional_stiffness"], pitch_inertia=q["pitch_inertia"], elastic_axis=a,
         cg_offset=cg, air_density=rho, lag_stiffness=q.get("lag_stiffness"), blade_count=count,
         control_stiffness=q.get("control_stiffness"), root_cutout=q.get("root_cutout", 0.0), speed_of_sound=sound,
-        inflow_ratio=inflow, source=str(path),
+        inflow_ratio=inflow, lag_damper=q.get("lag_damper"), lag_spring=q.get("lag_spring"), profile_drag=drag,
+        collective_pitch=q.get("collective_pitch"), source=str(path),
     )
     if "spanwise" in data:
         from .bladefile_spanwise import parse_spanwise

@@ -86,9 +86,17 @@ _LIST = [
              column="required"),
     Property("lag_stiffness", "lag stiffness EIyy", "quantity", "N·m²", "N*m**2", _STIFFNESS,
              "7.71261e8 lbf*in**2", "positive", (1e-6, 1e14), default="none",
-             uses="the lag (in-plane) modes in vacuum of the chapter 'Flap and lag' (rotorflutter.studies."
-                  "lag_modes); not by the flutter model, which has flap bending and torsion, no lag bending (the "
-                  "listing reads EIyy); refused as a column of a spanwise table"),
+             uses="lag bending in the flap–lag chapters: the lag modes in vacuum (rotorflutter.studies.lag_modes, "
+                  "rotorflutter modes) and the elastic flap–lag–torsion blade in hover (rotorflutter.studies."
+                  "elastic_flap_lag, rotorflutter flap-lag); not by the flutter model, which has flap bending and "
+                  "torsion, no lag (the listing reads EIyy); refused as a column of a spanwise table"),
+    Property("lag_damper", "lag damper c_ζ", "quantity", "N·m·s/rad", "N*m*s", "[mass]*[length]**2/[time]",
+             "4000 N*m*s/rad", "non-negative", (0.0, 1e9), default="none (no damper)",
+             uses="a hinged blade's lag damper (its moment −c_ζ ζ̇ about the lag hinge, at the flap hinge) in the "
+                  "flap–lag chapters (rotorflutter.studies.rigid_flap_lag, elastic_flap_lag); needs root: hinged"),
+    Property("lag_spring", "lag spring K_ζ", "quantity", "N·m/rad", "N*m", "[mass]*[length]**2/[time]**2",
+             "0 N*m/rad", "non-negative", (0.0, 1e14), default="none (a free lag hinge)",
+             uses="a hinged blade's lag spring about the lag hinge in the flap–lag chapters; needs root: hinged"),
     Property("torsional_stiffness", "torsional stiffness GJ", "quantity", "N·m²", "N*m**2", _STIFFNESS,
              "2.467909e7 lbf*in**2", "positive", (1e-6, 1e14), "required", uses="torsion", column="required"),
     Property("pitch_inertia", "pitch inertia I_α", "quantity", "kg·m", "kg*m", "[mass]*[length]",
@@ -124,6 +132,12 @@ _LIST = [
     Property("thrust_coefficient", "thrust coefficient C_T", "number", example="0.005", bounds=(1e-6, 0.05),
              required="optional; not with inflow_ratio", default="none",
              uses="the hover inflow ratio λ = √(C_T/2), as inflow_ratio"),
+    Property("profile_drag", "profile drag coefficient c_d0", "number", example="0.01", bounds=(0.0, 0.1),
+             default="0.01", uses="the in-plane drag (lag damping, steady lag) of the flap–lag chapters' models"),
+    Property("collective_pitch", "collective pitch θ₀", "quantity", "rad", "rad", "[angle]", "8 deg", "any",
+             (-0.35, 0.6), default="none (the flap–lag chapters sweep it)",
+             uses="the hover operating point of the flap–lag chapters (trim: momentum inflow, coning, lag and "
+                  "twist); the flutter model is about the undeflected blade and does not use it"),
     Property("spanwise", "spanwise table", "table", example="{csv: uh60a_spanwise.csv}", default="none (uniform)",
              uses="the full model's Ritz structure and strips integrate it (columns below); the listing's model "
                   "refuses it"),

@@ -375,13 +375,15 @@ def lag_branch(blade: ElasticBlade, collectives, modes=(5, 5, 3)):
     return np.array(out), np.array(shares)
 
 
-def from_blade(blade, drag: float = 0.01, lag_damper: float = 0.0, lift_slope: float = 2.0 * np.pi,
+def from_blade(blade, drag: float | None = None, lag_damper: float | None = None, lift_slope: float = 2.0 * np.pi,
                torsion: bool = True) -> ElasticBlade:
     """The elastic blade of a blade file's uniform blade (hinge-to-tip beam L = R − e): EI₁, EI₂ = the file's
     ``flap_stiffness``, ``lag_stiffness`` over m L⁴ Ω²; a hinged file is hinged in flap and lag at its hinge offset
-    (no springs; an optional lag damper over I_b Ω), a cantilevered one clamped in both; ν_φ from GJ and I_α with
-    the torsion root clamped (a control spring is not modelled here); k_m = √(I_α/m); γ over L; σ from the blade
-    count. A one-line error where the file has no lag stiffness or no rotor."""
+    (its ``lag_spring`` over I_b Ω², its ``lag_damper`` over I_b Ω, I_b = m L³/3), a cantilevered one clamped in
+    both; ν_φ from GJ and I_α with the torsion root clamped (a control spring is not modelled here);
+    k_m = √(I_α/m); γ over L; σ from the blade count; c_d0 the file's ``profile_drag``. ``drag`` and
+    ``lag_damper`` (over I_b Ω) replace the file's. A one-line error where the file has no lag stiffness or no
+    rotor."""
     from .rigid_flap_lag import DEFAULT_BLADES
 
     if blade.lag_stiffness is None:
@@ -396,11 +398,17 @@ def from_blade(blade, drag: float = 0.01, lag_damper: float = 0.0, lift_slope: f
     nu_phi = np.sqrt(1.0 + blade.torsional_stiffness * (0.5 * np.pi) ** 2
                      / (blade.pitch_inertia * length ** 2 * blade.rotor_speed ** 2))
     n = blade.blade_count or DEFAULT_BLADES
+    inertia_rate = blade.mass_per_length * length ** 3 / 3.0 * blade.rotor_speed  # I_b Ω
+    hinged = blade.root == "hinged"
+    if lag_damper is None:
+        lag_damper = (blade.lag_damper or 0.0) / inertia_rate if hinged else 0.0
+    springs = (0.0, (blade.lag_spring or 0.0) / (inertia_rate * blade.rotor_speed) if hinged else 0.0)
     lock = 3.0 * blade.air_density * lift_slope * blade.chord * length / blade.mass_per_length
     return ElasticBlade(flap_stiffness=float(blade.flap_stiffness / scale),
                         lag_stiffness=float(blade.lag_stiffness / scale),
                         torsion_frequency=float(nu_phi) if torsion else None, torsion_inertia=float(k_m / length),
                         chord=float(blade.chord / length), lock=float(lock),
                         solidity=float(n * blade.chord / (np.pi * blade.radius)), lift_slope=float(lift_slope),
-                        drag=float(drag), root=blade.root, offset=float(blade.hinge_offset / length),
-                        lag_damper=float(lag_damper) if blade.root == "hinged" else 0.0)
+                        drag=float(blade.profile_drag if drag is None else drag), root=blade.root,
+                        offset=float(blade.hinge_offset / length), root_springs=(0.0, float(springs[1])),
+                        lag_damper=float(lag_damper) if hinged else 0.0)
