@@ -61,7 +61,7 @@ def test_the_layers_give_the_whole_table_in_order():
     r = _row("x", "y", 1.5, 1.0, "s", 0.1, "r", absolute=True, expected="exceeds")
     assert not r["passed"] and r["ok"] and r["error_kind"] == "abs"
     names = [name for name, _ in validation.LAYERS]
-    assert len(set(names)) == len(names) == 10 and names[-1] == "flap–lag"
+    assert len(set(names)) == len(names) == 11 and names[-2:] == ["flap–lag", "flap–lag–torsion"]
 
 
 # -- rotating-beam solver: verification beyond the tables ---------------------------------

@@ -669,3 +669,25 @@ rigid_flap_lag:
   tolerance: 1.0e-10
   tolerance_reason: "a closed form against the eigenvalues of the same constant-coefficient equations (round-off)"
   vacuum_coning: 0.1
+
+elastic_flap_lag:
+  rigid_blade: {flap_frequency: 1.15, lag_frequency: 1.5, lock: 5.0, solidity: 0.1, drag: 0.01, lag_damper: 0.03}
+  elastic_blade: {flap_frequency: 1.15, lag_frequency: 1.5, torsion_frequency: 5.0, lock: 5.0}
+  collective: 0.25
+  source: >-
+    reductions and closed forms of the equations of rotorflutter.studies.elastic_flap_lag (the problem of Hodges &
+    Ormiston, NASA TN D-8192, 1976). The report, its figures and later papers reproducing it (finite-element and
+    Galerkin solutions of the uniform hingeless blade in hover) were searched; only citations were found, so no
+    published number is compared here
+  primary_source_verified: false
+  tolerance: 1.0e-10
+  tolerance_reason: >-
+    the same equations solved two ways (one Ritz function against the 2-degree-of-freedom model; twelve against the
+    rotating beam's twelve): round-off
+  stiffened_lag_frequency: 1.1
+  stiffened_stiffness: 1.0e4
+  stiffened_tolerance: 1.0e-7
+  stiffened_tolerance_reason: >-
+    the elastic blade's share of the compliance falls as 1/EI: 5e-7 at 1e2, 5e-9 at 1e4 (m L⁴ Ω²)
+  vacuum_tolerance: 1.0e-9
+  vacuum_tolerance_reason: "a gyroscopic system's roots are imaginary; the eigenvalues' round-off"

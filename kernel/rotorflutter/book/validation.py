@@ -17,41 +17,16 @@ import warnings
 
 import numpy as np
 
-from ..io.bladefile import find_blade_file, load_blade
+from ..io.bladefile import load_blade
 from ..structure.modes import beam_roots
 from ..structure.rotating import rotating_bending_frequencies, southwell_first_order
 from ..studies import UnrealizableSectionWarning, cg_study, natural_frequencies, sweep
 from ..studies.typical_section import typical_section_flutter
 
+from .validation_base import _num, _row, _shipped, short  # noqa: F401  (short: the chapter's)
+from .validation_flap_lag import elastic_flap_lag_rows, flap_lag_rows
+
 FT = 0.3048
-
-
-def _shipped(name: str):
-    return find_blade_file(f"parameters/{name}")
-
-
-def _num(text) -> float:
-    """Leading number of a yaml value such as ``"137.2 m/s (450 ft/s)"``."""
-    return float(str(text).split()[0])
-
-
-def _row(layer, case, kernel, published, source, tolerance, reason, *, absolute=False, expected="pass", unit=""):
-    kernel, published = float(kernel), float(published)
-    if absolute:
-        error = abs(kernel - published)
-    else:
-        error = abs(kernel - published) / abs(published)
-    passed = bool(error <= tolerance)
-    return dict(layer=layer, case=case, kernel=kernel, published=published, unit=unit, source=source,
-                error=error, error_kind="abs" if absolute else "rel", tolerance=float(tolerance),
-                tolerance_reason=" ".join(str(reason).split()), passed=passed, expected=expected,
-                ok=passed == (expected == "pass"))
-
-
-def short(text: str, n: int = 90) -> str:
-    """``text`` on one line, cut to ``n`` characters with an ellipsis."""
-    text = " ".join(str(text).split())
-    return text if len(text) <= n else text[: n - 1] + "…"
 
 
 # -- layers -----------------------------------------------------------------------------
@@ -360,50 +335,11 @@ def _forward_flight(b):
     return rows
 
 
-def _flap_lag(b):
-    """The rigid flap–lag blade in hover: its closed-form limits (no published table could be opened) and the
-    UH-60A's lag frequency from its hinge offset against the digitized fan plot."""
-    from ..studies import rigid_flap_lag as fl
-
-    c = b["rigid_flap_lag"]
-    blade = fl.FlapLagBlade(**c["blade"])
-    src = "closed form (rotorflutter.studies.rigid_flap_lag); " + short(c["source"])
-    r0 = fl.roots(blade, 0.0)
-    delta = blade.drag / blade.lift_slope
-    rows = [_row("flap–lag", "rigid flap–lag blade in hover, θ₀ = 0: lag decay rate (= γ c_d0/(8a))",
-                 -r0.lag_root.real, blade.lock * delta / 8.0, src, c["tolerance"], c["tolerance_reason"], unit="/rev"),
-            _row("flap–lag", "rigid flap–lag blade in hover, θ₀ = 0: flap decay rate (= γ/16)", -r0.flap_root.real,
-                 blade.lock / 16.0, src, c["tolerance"], c["tolerance_reason"], unit="/rev")]
-    vac = fl.roots(fl.FlapLagBlade(**{**c["blade"], "lock": 0.0}), 0.3, coning=c["vacuum_coning"])
-    rows.append(_row("flap–lag", f"in vacuum, coning {c['vacuum_coning']:g} rad: largest |Re s| (the Coriolis pair "
-                     "does no work)", float(np.max(np.abs(vac.roots.real))), 0.0, src, c["tolerance"],
-                     c["tolerance_reason"], absolute=True, unit="/rev"))
-    from ..studies import flap_lag_forward as ff
-
-    theta, mu = 0.2, 0.3
-    eta0 = ff.exponents(blade, theta, 0.0)
-    rows.append(_row("flap–lag", f"forward flight at μ = 0, θ₀ = {theta:g}: largest Floquet real part = the hover root's",
-                     float(eta0.real.max()), float(fl.roots(blade, theta).roots.real.max()), src, 1e-8,
-                     "a Floquet solution of a constant-coefficient system (fourth-order piecewise exponentials, exact "
-                     "for constant coefficients up to round-off)", absolute=True, unit="/rev"))
-    eta = ff.exponents(blade, theta, mu)
-    rows.append(_row("flap–lag", f"forward flight at μ = {mu:g}: sum of the Floquet real parts (= −mean tr C, "
-                     "Liouville)", float(eta.real.sum()), -ff.mean_damping_trace(blade, theta, mu), src, 1e-8,
-                     "Liouville's formula against the monodromy matrix's eigenvalues (the quadratures of the mean and "
-                     "of the steps agree to round-off)", unit="/rev"))
-    fp = b["uh60a_fan_plot"]
-    bl = load_blade(_shipped("uh60a.yaml"))
-    rows.append(_row("flap–lag", "UH-60A 1st lag frequency, hinge offset only (√(3e/(2(R − e)))) vs published fan plot",
-                     fl.hinged_lag_frequency(bl), fp["per_rev"]["lag_1"],
-                     short(fp["source"]) + " [digitized, computed fan plot]", fp["tolerance_lag"],
-                     fp["tolerance_lag_reason"], unit="/rev"))
-    return rows
-
-
 #: The layers of the table, in its order: (name, the function that builds its rows from the benchmarks).
 LAYERS = (("beam roots", _beam_roots), ("rotating beam", _rotating), ("typical section", _typical),
           ("fixed wing", _fixed_wing), ("solvers", _solvers), ("thesis", _thesis), ("verification", _verification),
-          ("full model", _full_model), ("forward flight", _forward_flight), ("flap–lag", _flap_lag))
+          ("full model", _full_model), ("forward flight", _forward_flight), ("flap–lag", flap_lag_rows),
+          ("flap–lag–torsion", elastic_flap_lag_rows))
 
 
 def layer_rows(benchmarks: dict, layer: str) -> list[dict]:
