@@ -17,6 +17,7 @@ chapters:
   - file: beyond_wake
   - file: floquet
   - file: flap_lag
+  - file: flap_lag_torsion
   - file: spanwise
   - file: maps
   - file: validation

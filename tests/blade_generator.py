@@ -405,7 +405,8 @@ def _flap_lag_data(seed, q, numbers, hinged, si):
     """The flap–lag models' keys, drawn from their own generator (``default_rng([seed, 31])``) so that the blades
     of earlier seeds stay as they were: c_d0 0.008–0.012 and a collective pitch of 4–12° (each half the time); a
     hinged blade with a lag stiffness has, half the time, a lag damper of 0.02–0.2 I_b Ω and, a third of the
-    time, a lag spring of up to 0.2 I_b Ω² (I_b = m L³/3 over the hinge-to-tip span L)."""
+    time (always, with no hinge offset), a lag spring of 0.02–0.2 I_b Ω² (I_b = m L³/3 over the hinge-to-tip span
+    L)."""
     rng = np.random.default_rng([seed, 31])
     units = UNITS[si]
     draws = rng.random(4)
@@ -422,9 +423,9 @@ def _flap_lag_data(seed, q, numbers, hinged, si):
     if draws[2] < 0.5:
         unit, factor = units["lag_damper"]
         q["lag_damper"] = _Quantity(rng.uniform(0.02, 0.2) * inertia * omega, unit, factor, 5)
-    if draws[3] < 1.0 / 3.0:
+    if draws[3] < 1.0 / 3.0 or q["hinge_offset"].si == 0.0:  # a lag hinge at the centre needs its spring
         unit, factor = units["lag_spring"]
-        q["lag_spring"] = _Quantity(rng.uniform(0.0, 0.2) * inertia * omega ** 2, unit, factor, 5)
+        q["lag_spring"] = _Quantity(rng.uniform(0.02, 0.2) * inertia * omega ** 2, unit, factor, 5)
 
 
 def _csv_text(rows) -> str:

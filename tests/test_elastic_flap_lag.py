@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from rotorflutter.studies import elastic_flap_lag as el
+from rotorflutter.studies import flap_lag_torsion as flt
 from rotorflutter.studies import rigid_flap_lag as fl
 from rotorflutter.structure.rotating import rotating_bending_frequencies, rotating_lag_frequencies
 
@@ -118,7 +119,7 @@ def test_the_lag_damping_is_converged_in_modes():
 
 def test_the_lag_branch_is_followed_where_its_energy_turns_to_flap():
     thetas = np.linspace(0.0, 0.32, 17)
-    branch, shares = el.lag_branch(STIFF, thetas, (4, 4, 2))
+    branch, shares = flt.lag_branch(STIFF, thetas, (4, 4, 2))
     assert shares[0, 1] > 0.99 and shares[-1, 0] > 0.5  # starts as lag, ends mostly flap
     assert np.all(np.abs(np.diff(branch)) < 0.05)  # a continuous branch
     assert branch[0].imag == pytest.approx(1.5, rel=1e-3)
@@ -129,7 +130,7 @@ def test_from_blade_builds_the_uh60a_with_its_own_lag_and_torsion():
     from rotorflutter.studies.lag_modes import lag_frequencies
 
     blade = load_blade("parameters/uh60a.yaml")
-    eb = el.from_blade(blade)
+    eb = flt.from_blade(blade)
     assert eb.root == "hinged" and eb.torsion_frequency == pytest.approx(4.99, abs=0.01)
     r = el.roots(replace(eb, lock=0.0), 0.0, (4, 4, 2))
     lag = sorted(r.roots[i].imag for i in range(len(r.roots)) if r.roots[i].imag > 0 and r.part(i) == "lag")
@@ -137,7 +138,7 @@ def test_from_blade_builds_the_uh60a_with_its_own_lag_and_torsion():
     assert lag[0] == pytest.approx(expected["rigid"], rel=1e-6)
     assert lag[1] == pytest.approx(expected["elastic"][0], rel=1e-4)
     with pytest.raises(ValueError, match="lag_stiffness is not given"):
-        el.from_blade(replace(blade, lag_stiffness=None))
+        flt.from_blade(replace(blade, lag_stiffness=None))
 
 
 def test_bad_parameters_get_one_line_errors():
@@ -148,4 +149,4 @@ def test_bad_parameters_get_one_line_errors():
     with pytest.raises(ValueError, match="exceeds"):
         el.stiffness_for_frequencies(0.9, 1.5)
     with pytest.raises(ValueError, match="start at 0"):
-        el.lag_branch(STIFF, [0.1, 0.2])
+        flt.lag_branch(STIFF, [0.1, 0.2])

@@ -17,7 +17,7 @@ import warnings
 
 import numpy as np
 
-from ..io.bladefile import load_blade
+from ..io.bladefile import find_blade_file, load_blade
 from ..structure.modes import beam_roots
 from ..structure.rotating import rotating_bending_frequencies, southwell_first_order
 from ..studies import UnrealizableSectionWarning, cg_study, natural_frequencies, sweep

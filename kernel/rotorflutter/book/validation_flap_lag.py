@@ -58,6 +58,7 @@ def elastic_flap_lag_rows(b):
 
     from ..structure.rotating import rotating_bending_frequencies, rotating_lag_frequencies
     from ..studies import elastic_flap_lag as el
+    from ..studies import flap_lag_torsion as flt
     from ..studies import rigid_flap_lag as fl
 
     c = b["elastic_flap_lag"]
@@ -96,7 +97,7 @@ def elastic_flap_lag_rows(b):
                   first["lag"], rotating_lag_frequencies("cantilever", 1, lam_l)[0] / lam_l, rsrc, c["tolerance"],
                   c["tolerance_reason"], unit="/rev"),
              _row("flap–lag–torsion", "cantilever in vacuum, θ₀ = 0: 1st torsion frequency (uniform rod with the "
-                  "propeller moment)", first["torsion"], e["torsion_frequency"], "closed form", c["tolerance"],
+                  "propeller moment)", first["torsion"], e["torsion_frequency"], "closed form; " + src, c["tolerance"],
                   c["tolerance_reason"], unit="/rev")]
     model = el._Model(replace(blade, lock=0.0), theta, (4, 4, 2))
     m, cc, k = model.matrices(el._Model(replace(blade, lock=e["lock"]), theta, (4, 4, 2)).trim())
@@ -104,9 +105,9 @@ def elastic_flap_lag_rows(b):
     a = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(m, k), -np.linalg.solve(m, cc)]])
     rows.append(_row("flap–lag–torsion", f"in vacuum about the trim deflection at θ₀ = {theta:g}: largest |Re s| (the "
                      "Coriolis pair does no work)", float(np.abs(np.linalg.eigvals(a).real).max()), 0.0,
-                     "closed form", c["vacuum_tolerance"], c["vacuum_tolerance_reason"], absolute=True, unit="/rev"))
+                     "closed form; " + src, c["vacuum_tolerance"], c["vacuum_tolerance_reason"], absolute=True, unit="/rev"))
     fp = b["uh60a_fan_plot"]
-    uh = el.from_blade(load_blade(_shipped("uh60a.yaml")))
+    uh = flt.from_blade(load_blade(_shipped("uh60a.yaml")))
     r = el.roots(replace(uh, lock=0.0), 0.0, (4, 4, 2))
     lag0 = min(s.imag for i, s in enumerate(r.roots) if s.imag > 0 and r.part(i) == "lag")
     rows.append(_row("flap–lag–torsion", "UH-60A elastic blade hinged in flap and lag, in vacuum: 1st lag frequency vs "

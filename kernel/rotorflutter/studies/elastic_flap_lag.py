@@ -124,6 +124,10 @@ class ElasticBlade:
                 raise ValueError(f"elastic flap–lag blade: {name} must be {what}, got {value!r}")
         if self.root == "cantilever" and (any(self.root_springs) or self.lag_damper):
             raise ValueError("elastic flap–lag blade: root springs and a lag damper need a hinged root")
+        if self.root == "hinged" and self.offset == 0.0 and self.root_springs[1] <= 0.0:
+            raise ValueError("elastic flap–lag blade: a blade hinged in lag at the rotor centre (no hinge offset) "
+                             "needs a lag spring: without one its rigid lag mode has no stiffness and the drag no "
+                             "balance")
 
     @property
     def torsion_stiffness(self) -> float:
@@ -352,63 +356,3 @@ def lag_damping_ratio(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)) -> fl
     """The damping ratio −Re s/|s| of the lowest lag-dominated root at collective θ₀ (rad)."""
     s = roots(blade, theta0, modes).dominant("lag")
     return float(-s.real / abs(s))
-
-
-def lag_branch(blade: ElasticBlade, collectives, modes=(5, 5, 3)):
-    """Follow the first lag mode from zero pitch through the collectives (rad, ascending from 0): at each step the
-    root nearest the last one. Returns (roots, shares) along the branch — the branch keeps its identity where its
-    energy turns mostly to flap (the labels of :meth:`ElasticRoots.part` name what dominates at each point)."""
-    thetas = np.asarray(collectives, float)
-    if thetas.size == 0 or thetas[0] != 0.0 or np.any(np.diff(thetas) <= 0):
-        raise ValueError("lag_branch: the collectives must start at 0 and ascend")
-    out, shares, last = [], [], None
-    for th in thetas:
-        r = roots(blade, th, modes)
-        upper = np.flatnonzero(r.roots.imag >= -1e-12)
-        if last is None:
-            i = upper[[r.part(j) for j in upper].index("lag")]
-        else:
-            i = upper[np.argmin(np.abs(r.roots[upper] - last))]
-        last = r.roots[i]
-        out.append(complex(last))
-        shares.append(r.shares[i])
-    return np.array(out), np.array(shares)
-
-
-def from_blade(blade, drag: float | None = None, lag_damper: float | None = None, lift_slope: float = 2.0 * np.pi,
-               torsion: bool = True) -> ElasticBlade:
-    """The elastic blade of a blade file's uniform blade (hinge-to-tip beam L = R − e): EI₁, EI₂ = the file's
-    ``flap_stiffness``, ``lag_stiffness`` over m L⁴ Ω²; a hinged file is hinged in flap and lag at its hinge offset
-    (its ``lag_spring`` over I_b Ω², its ``lag_damper`` over I_b Ω, I_b = m L³/3), a cantilevered one clamped in
-    both; ν_φ from GJ and I_α with the torsion root clamped (a control spring is not modelled here);
-    k_m = √(I_α/m); γ over L; σ from the blade count; c_d0 the file's ``profile_drag``. ``drag`` and
-    ``lag_damper`` (over I_b Ω) replace the file's. A one-line error where the file has no lag stiffness or no
-    rotor."""
-    from .rigid_flap_lag import DEFAULT_BLADES
-
-    if blade.lag_stiffness is None:
-        raise ValueError(f"{blade.source}: lag_stiffness is not given, so the blade has no lag to model (give EIyy, "
-                         "the in-plane bending stiffness, in N·m² or lbf·in²)")
-    length = blade.radius - blade.hinge_offset
-    if blade.rotor_speed <= 0 or length <= 0:
-        raise ValueError(f"{blade.source}: the elastic flap–lag blade needs a rotor (rotor_speed above 0) and a "
-                         "span from the hinge to the tip")
-    scale = blade.mass_per_length * length ** 4 * blade.rotor_speed ** 2
-    k_m = np.sqrt(blade.pitch_inertia / blade.mass_per_length)
-    nu_phi = np.sqrt(1.0 + blade.torsional_stiffness * (0.5 * np.pi) ** 2
-                     / (blade.pitch_inertia * length ** 2 * blade.rotor_speed ** 2))
-    n = blade.blade_count or DEFAULT_BLADES
-    inertia_rate = blade.mass_per_length * length ** 3 / 3.0 * blade.rotor_speed  # I_b Ω
-    hinged = blade.root == "hinged"
-    if lag_damper is None:
-        lag_damper = (blade.lag_damper or 0.0) / inertia_rate if hinged else 0.0
-    springs = (0.0, (blade.lag_spring or 0.0) / (inertia_rate * blade.rotor_speed) if hinged else 0.0)
-    lock = 3.0 * blade.air_density * lift_slope * blade.chord * length / blade.mass_per_length
-    return ElasticBlade(flap_stiffness=float(blade.flap_stiffness / scale),
-                        lag_stiffness=float(blade.lag_stiffness / scale),
-                        torsion_frequency=float(nu_phi) if torsion else None, torsion_inertia=float(k_m / length),
-                        chord=float(blade.chord / length), lock=float(lock),
-                        solidity=float(n * blade.chord / (np.pi * blade.radius)), lift_slope=float(lift_slope),
-                        drag=float(blade.profile_drag if drag is None else drag), root=blade.root,
-                        offset=float(blade.hinge_offset / length), root_springs=(0.0, float(springs[1])),
-                        lag_damper=float(lag_damper) if hinged else 0.0)

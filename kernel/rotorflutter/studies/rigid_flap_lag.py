@@ -253,13 +253,14 @@ DEFAULT_BLADES = 4
 
 
 def from_blade(blade, lag_frequency: float, drag: float | None = None, coupling: float = 0.0,
-               lift_slope: float = 2.0 * np.pi) -> FlapLagBlade:
+               lift_slope: float = 2.0 * np.pi, lag_damper: float | None = None) -> FlapLagBlade:
     """The rigid flap–lag blade of a blade file's uniform blade: γ = ρ a c L⁴ / I_b over the hinge-to-tip span
     L = R − e (I_b = m L³/3); ν_β² = 1 + 3e/(2L) for a hinged blade (the hinge offset's centrifugal stiffness,
     taken as an equivalent root spring), or for a hingeless (cantilevered) one its first rotating flap frequency
     (the equivalent rigid blade of a hingeless rotor); σ = N c/(πR) (N = :data:`DEFAULT_BLADES` where the file gives
     no count); c_d0 the file's ``profile_drag`` unless ``drag`` is given; a hinged blade's ``lag_damper`` over
-    I_b Ω. The lag frequency (per rev) and R are the caller's (the chapter sweeps them)."""
+    I_b Ω unless ``lag_damper`` (over I_b Ω) is given. The lag frequency (per rev) and R are the caller's (the
+    chapter sweeps them)."""
     span = blade.radius - blade.hinge_offset
     if blade.rotor_speed <= 0 or span <= 0:
         raise ValueError(f"{blade.source}: the rigid flap–lag blade needs a rotor (rotor_speed above 0) and a span "
@@ -279,5 +280,6 @@ def from_blade(blade, lag_frequency: float, drag: float | None = None, coupling:
                         lag_frequency=float(lag_frequency), lock=float(lock),
                         solidity=float(n * blade.chord / (np.pi * blade.radius)), lift_slope=float(lift_slope),
                         drag=float(blade.profile_drag if drag is None else drag), coupling=float(coupling),
-                        lag_damper=float((blade.lag_damper or 0.0) / (inertia * blade.rotor_speed))
-                        if blade.root == "hinged" else 0.0)
+                        lag_damper=float(lag_damper) if lag_damper is not None else
+                        float((blade.lag_damper or 0.0) / (inertia * blade.rotor_speed)) if blade.root == "hinged"
+                        else 0.0)

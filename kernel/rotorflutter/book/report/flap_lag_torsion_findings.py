@@ -1,0 +1,89 @@
+"""The elastic flap–lag–torsion blade in hover (rotorflutter.studies.flap_lag_torsion) in tables and sentences: the
+first instability of each configuration against the number of Ritz functions, and what lag adds to a blade's.
+Nothing here computes; the results come in as the dicts of ``critical_collective`` (None: stable)."""
+from __future__ import annotations
+
+import math
+
+#: Two mode sets agree on a first instability when both are stable, or both give the same root within this much
+#: collective (deg) or this fraction of it, whichever is larger.
+AGREE_DEG, AGREE_FRACTION = 0.25, 0.03
+
+
+def critical_cell(c, theta_max: float) -> str:
+    """One result: 'stable to 20°' or '8.42° (l2, 9.30/rev)' (a real root: 'divergence')."""
+    if c is None:
+        return f"stable to {math.degrees(theta_max):.0f}°"
+    if c["theta"] == 0.0:
+        where = "unstable at zero pitch"
+    else:
+        where = f"{math.degrees(c['theta']):.2f}°"
+    freq = abs(c["root"].imag)
+    what = f"{c['label']}, divergence" if freq < 1e-9 else f"{c['label']}, {freq:.2f}/rev"
+    return f"{where} ({what})"
+
+
+def agree(a, b) -> bool:
+    """Whether two mode sets' first instabilities are the same (see :data:`AGREE_DEG`)."""
+    if a is None or b is None:
+        return a is None and b is None
+    if a["label"] != b["label"]:
+        return False
+    tol = max(math.radians(AGREE_DEG), AGREE_FRACTION * abs(b["theta"]))
+    return abs(a["theta"] - b["theta"]) <= tol
+
+
+def critical_table(rows, mode_sets, theta_max: float) -> str:
+    """``rows``: [(in-plane words, torsion words, [result per mode set])]: a Markdown table with a column per mode
+    set and whether the two largest agree."""
+    head = "| lag | torsion | " + " | ".join(f"{a}+{b}+{c} functions" for a, b, c in mode_sets) + \
+        " | the two largest agree |"
+    out = [head, "|" + "---|" * (3 + len(mode_sets))]
+    for lag, torsion, results in rows:
+        cells = [critical_cell(c, theta_max) for c in results]
+        ok = "yes" if agree(results[-2], results[-1]) else "**no**"
+        out.append(f"| {lag} | {torsion} | " + " | ".join(cells) + f" | {ok} |")
+    return "\n".join(out)
+
+
+def study_sentence(rows, theta_max: float) -> str:
+    """What the table says, from the largest mode set: the stable configurations, and each unstable one's first
+    instability with whether it is converged."""
+    top = max(math.degrees(theta_max), 0.0)
+    stable = [f"{lag} and {torsion}" for lag, torsion, res in rows if res[-1] is None and agree(res[-2], res[-1])]
+    # rows: [(lag words, torsion words, [result per mode set])], e.g. ("ν_ζ = 1.5/rev", "rigid torsion", …)
+    parts = []
+    if stable:
+        parts.append(f"Up to θ₀ = {top:.0f}° no root of any kind grows for the blade with " + "; ".join(stable))
+    for lag, torsion, res in rows:
+        c = res[-1]
+        if c is None and agree(res[-2], res[-1]):
+            continue
+        if c is None:
+            parts.append(f"the blade with {lag} and {torsion} is stable with the most functions, but not with fewer "
+                         f"({critical_cell(res[-2], theta_max)}): not converged")
+            continue
+        conv = "converged in the functions" if agree(res[-2], c) else "not converged in the functions"
+        parts.append(f"the blade with {lag} and {torsion} {_onset(c)} ({conv})")
+    return ". ".join(p[0].upper() + p[1:] for p in parts) + "."
+
+
+def _onset(c) -> str:
+    """'first loses stability at θ₀ = 8.45° through l2 at 9.30/rev' (or already at zero pitch, or a divergence)."""
+    freq = abs(c["root"].imag)
+    how = f"through {c['label']} at {freq:.2f}/rev" if freq >= 1e-9 else f"by divergence of {c['label']}"
+    if c["theta"] == 0.0:
+        return f"is unstable already at zero pitch, {how}"
+    return f"first loses stability at θ₀ = {math.degrees(c['theta']):.2f}° {how}"
+
+
+def lag_effect_sentence(with_lag, without_lag, theta_max: float, blade_name: str) -> str:
+    """What the lag degrees of freedom change in a blade's first instability in hover."""
+    top = f"{math.degrees(theta_max):.0f}°"
+    if with_lag is None and without_lag is None:
+        return f"With and without its lag degrees of freedom, the {blade_name} is stable in hover up to θ₀ = {top}."
+
+    def does(c):
+        return f"is stable in hover up to θ₀ = {top}" if c is None else _onset(c) + " in hover"
+    return (f"With its lag degrees of freedom the {blade_name} {does(with_lag)}; without them (flap and torsion "
+            f"only) it {does(without_lag)}.")

@@ -1,0 +1,98 @@
+"""rotorflutter.studies.flap_lag_torsion and its sentences (rotorflutter.book.report.flap_lag_torsion_findings):
+the critical collective against the rigid flap–lag blade's (the reduction the validation chapter checks), the
+labels, and every sentence on results it was not written for."""
+import math
+
+import numpy as np
+import pytest
+
+from rotorflutter.book.report import flap_lag_torsion_findings as fd
+from rotorflutter.studies import elastic_flap_lag as el
+from rotorflutter.studies import flap_lag_torsion as flt
+from rotorflutter.studies import rigid_flap_lag as fl
+
+
+def test_the_critical_collective_of_the_rigid_reduction_is_the_rigid_blades():
+    rigid = fl.FlapLagBlade(flap_frequency=1.15, lag_frequency=1.1, lock=5.0)
+    want = fl.critical_collective(rigid, 0.4, points=41, tolerance=1e-6)
+    got = flt.critical_collective(el.rigid_equivalent(rigid), 0.4, (1, 1, 0), points=41, tolerance=1e-6)
+    assert want is not None and got["theta"] == pytest.approx(want, abs=2e-6)
+    assert got["root"].real > 0 and got["label"].startswith(("f0", "l0"))
+    # just below it every root decays, just above one grows
+    assert el.roots(el.rigid_equivalent(rigid), got["theta"] - 1e-4, (1, 1, 0)).growth < 0
+    assert el.roots(el.rigid_equivalent(rigid), got["theta"] + 1e-4, (1, 1, 0)).growth > 0
+
+
+def test_a_stable_blade_has_no_critical_collective_and_one_unstable_at_zero_pitch_is_caught(monkeypatch):
+    rigid = fl.FlapLagBlade(flap_frequency=1.15, lag_frequency=1.5, lock=5.0, coupling=1.0)
+    assert flt.critical_collective(el.rigid_equivalent(rigid), 0.4, (1, 1, 0), points=11) is None
+    real = flt.roots
+
+    def growing(blade, theta, modes):  # every root shifted right: unstable from zero pitch on
+        r = real(blade, theta, modes)
+        return el.ElasticRoots(r.theta0, r.roots + 1.0, r.shares, r.trim)
+    monkeypatch.setattr(flt, "roots", growing)
+    c = flt.critical_collective(el.rigid_equivalent(rigid), 0.4, (1, 1, 0), points=11)
+    assert c["theta"] == 0.0 and c["root"].real > 0
+
+
+@pytest.mark.parametrize("root, first", [("hinged", ("f0", "l0")), ("cantilever", ("f1", "l1"))])
+def test_labels_name_the_dominant_part_ranked_by_frequency(root, first):
+    blade = el.ElasticBlade(0.02, 0.2, torsion_frequency=5.0, root=root, lock=0.0,
+                            root_springs=(0.2, 0.5) if root == "hinged" else (0.0, 0.0))
+    r = el.roots(blade, 0.0, (3, 3, 2))
+    lab = flt.labels(r, root == "hinged")
+    upper = [i for i in np.argsort(r.roots.imag) if r.roots[i].imag > 0]
+    flap = [lab[i] for i in upper if r.part(i) == "flap"]
+    lag = [lab[i] for i in upper if r.part(i) == "lag"]
+    tors = [lab[i] for i in upper if r.part(i) == "torsion"]
+    assert flap[0] == first[0] and lag[0] == first[1] and tors == ["F1", "F2"]
+    for i, s in enumerate(r.roots):  # a conjugate pair shares its label
+        j = int(np.argmin(np.abs(r.roots - s.conjugate())))
+        assert lab[i] == lab[j]
+
+
+def test_the_reduced_frequency_is_omega_b_over_u():
+    b = el.ElasticBlade(0.02, 0.2, chord=0.08, offset=0.05)
+    assert flt.reduced_frequency(b, 4.0) == pytest.approx(4.0 * 0.08 / (2 * 0.8))
+
+
+def _c(theta_deg, label="l2", freq=9.3, shares=(0.02, 0.97, 0.01)):
+    return {"theta": math.radians(theta_deg), "root": complex(1e-4, freq), "label": label, "shares": np.array(shares),
+            "part": "lag"}
+
+
+def test_the_table_and_its_sentence_say_what_each_configuration_does():
+    theta_max = math.radians(20)
+    rows = [("ν_ζ = 0.7/rev", "rigid torsion", [None, None]),
+            ("ν_ζ = 1.5/rev", "ν_φ = 5/rev", [_c(8.2), _c(8.4)]),
+            ("ν_ζ = 1.5/rev", "ν_φ = 10/rev", [None, _c(12.7, "l5", 82.0)]),
+            ("ν_ζ = 1.1/rev", "rigid torsion", [_c(3.0), None]),
+            ("ν_ζ = 1.2/rev", "rigid torsion", [_c(0.0, "f1 (real)", 0.0), _c(0.0, "f1 (real)", 0.0)])]
+    table = fd.critical_table(rows, [(3, 3, 2), (5, 5, 3)], theta_max)
+    assert table.count("\n") == 6 and "8.40° (l2, 9.30/rev)" in table and "stable to 20°" in table
+    assert "unstable at zero pitch (f1 (real), divergence)" in table
+    text = fd.study_sentence(rows, theta_max)
+    assert "no root of any kind grows for the blade with ν_ζ = 0.7/rev and rigid torsion" in text
+    assert "8.40° through l2 at 9.30/rev (converged in the functions)" in text
+    assert "through l5 at 82.00/rev (not converged in the functions)" in text
+    assert "is stable with the most functions, but not with fewer (3.00° (l2, 9.30/rev)): not converged" in text
+    assert "is unstable already at zero pitch, by divergence of f1 (real) (converged" in text
+    assert "np." not in text and ".." not in text
+
+
+def test_agreement_needs_the_same_root_and_a_close_collective():
+    assert fd.agree(None, None) and not fd.agree(None, _c(5.0)) and not fd.agree(_c(5.0), None)
+    assert fd.agree(_c(8.2), _c(8.4)) and not fd.agree(_c(8.0), _c(8.6))
+    assert not fd.agree(_c(8.4, "l1"), _c(8.4, "l2"))
+
+
+def test_the_lag_effect_sentence_covers_every_case():
+    t = math.radians(20)
+    assert fd.lag_effect_sentence(None, None, t, "X") == \
+        "With and without its lag degrees of freedom, the X is stable in hover up to θ₀ = 20°."
+    s = fd.lag_effect_sentence(_c(8.4), None, t, "X")
+    assert s.startswith("With its lag degrees of freedom the X first loses stability at θ₀ = 8.40° through l2")
+    assert s.endswith("it is stable in hover up to θ₀ = 20°.")
+    s = fd.lag_effect_sentence(None, _c(0.0, "F1", 5.0), t, "X")
+    assert "X is stable in hover up to θ₀ = 20°; without them" in s and "is unstable already at zero pitch" in s
