@@ -1,4 +1,4 @@
-"""Command line: ``rotorflutter modes|sweep|cg-study|overspeed|convergence|map|typical-section``.
+"""Command line: ``rotorflutter modes|sweep|cg-study|overspeed|convergence|map|floquet|flap-lag|typical-section``.
 
 Errors in blade files or options print one line (``error: …``) and exit with status 2; ``--json``
 output is strict JSON (a value that is not finite is ``null``). ``--help`` loads no kernel.
@@ -141,6 +141,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     cli_map.add_parser(sub, _common, BOUNDS)
     cli_floquet.add_parser(sub, _common, BOUNDS)
+    from . import flap_lag as cli_flap_lag
+
+    cli_flap_lag.add_parser(sub)
     t = sub.add_parser("typical-section", help="2-DOF pitch-plunge flutter (Theodorsen, k-method)")
     t.add_argument("--mu", type=float, required=True, help="mass ratio m/(pi rho b^2)")
     t.add_argument("--a", type=float, required=True, help="elastic axis, semichords aft of mid-chord")
@@ -477,6 +480,10 @@ def _main(argv=None) -> int:
                 from . import floquet as cli_floquet
 
                 rc = cli_floquet.run(args, out, options_of(args), _cg_kwargs(args), json_text)
+            elif args.command == "flap-lag":
+                from . import flap_lag as cli_flap_lag
+
+                rc = cli_flap_lag.run(args, out, json_text)
             else:
                 rc = _cmd_typical(args, out)
         except BrokenPipeError:  # the reader went away (`rotorflutter sweep … | head`): stop quietly, as Unix tools do

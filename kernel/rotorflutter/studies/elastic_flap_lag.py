@@ -44,7 +44,8 @@ thrust (with the twist), the bending deflections from the loads at Θ(s) (linear
 propeller moment and the steady bending–torsion moment ½ κ₀ᵀK′κ₀, iterated to a fixed point.
 
 The perturbation about the trim is M q″ + C q′ + K q = 0 in the Ritz coordinates; its roots s (per rev) are the
-blade's. :func:`roots` labels each by the part (flap, lag or torsion) that holds most of its modal kinetic energy.
+blade's. :func:`roots` gives each its flap, lag and torsion shares of energy (the mean of the kinetic and strain
+energy fractions, as the flutter model's labels).
 """
 from __future__ import annotations
 
@@ -301,8 +302,9 @@ class _Model:
 
 @dataclass(frozen=True)
 class ElasticRoots:
-    """The roots s (per rev) at one collective, sorted by frequency, with each root's kinetic-energy shares in
-    flap, lag and torsion (rows of ``shares``, columns as :data:`PARTS`)."""
+    """The roots s (per rev) at one collective, sorted by frequency, with each root's energy shares in flap, lag and
+    torsion (rows of ``shares``, columns as :data:`PARTS`): the mean of its kinetic and strain energy fractions, the
+    measure the flutter model's labels use (:meth:`rotorflutter.solvers.model.AeroelasticModel.dominant`)."""
 
     theta0: float
     roots: np.ndarray
@@ -310,7 +312,7 @@ class ElasticRoots:
     trim: ElasticTrim
 
     def part(self, i: int) -> str:
-        """'flap', 'lag' or 'torsion': the part holding most of root i's kinetic energy."""
+        """'flap', 'lag' or 'torsion': the part holding the largest share of root i's energy."""
         return PARTS[int(np.argmax(self.shares[i]))]
 
     def dominant(self, part: str) -> complex:
@@ -327,7 +329,8 @@ class ElasticRoots:
 
 
 def state_matrix(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)):
-    """(A, trim) with A the first-order state matrix of x = (q, q′) at collective θ₀ (rad)."""
+    """(A, trim, sizes, (M, C, K)): the first-order state matrix of x = (q, q′) at collective θ₀ (rad), the trim it
+    is linearised about, the numbers of flap, lag and torsion functions, and the second-order matrices."""
     model = _Model(blade, theta0, tuple(modes))
     tr = model.trim()
     m, c, k = model.matrices(tr)
@@ -336,20 +339,27 @@ def state_matrix(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)):
     a[:n, n:] = np.eye(n)
     a[n:, :n] = -np.linalg.solve(m, k)
     a[n:, n:] = -np.linalg.solve(m, c)
-    return a, tr, model.sizes, m
+    return a, tr, model.sizes, (m, c, k)
 
 
 def roots(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)) -> ElasticRoots:
-    """The roots per rev at collective θ₀ (rad) with ``modes`` = (flap, lag, torsion) Ritz functions."""
-    a, tr, (nw, nv, nt), m = state_matrix(blade, theta0, modes)
-    w, vec = np.linalg.eig(a)
+    """The roots per rev at collective θ₀ (rad) with ``modes`` = (flap, lag, torsion) Ritz functions, each with the
+    flap, lag and torsion shares of its energy (see :class:`ElasticRoots`)."""
+    a, tr, (nw, nv, nt), (m, _, k) = state_matrix(blade, theta0, modes)
     n = nw + nv + nt
-    vel = vec[n:]  # the modal velocities' kinetic energy, part by part
-    blocks = (slice(0, nw), slice(nw, nw + nv), slice(nw + nv, n))
-    energy = np.array([np.real(np.einsum("in,ij,jn->n", vel[b].conj(), m[b, b], vel[b])) for b in blocks]).T
-    shares = energy / np.maximum(energy.sum(axis=1, keepdims=True), 1e-300)
+    w, vec = np.linalg.eig(a)
+    x = vec[:n]
+    kinetic, strain = [], []
+    for part in (slice(0, nw), slice(nw, nw + nv), slice(nw + nv, n)):
+        xp = x[part]
+        kinetic.append(np.abs(w) ** 2 * np.real(np.einsum("in,ij,jn->n", xp.conj(), m[part, part], xp)))
+        ks = 0.5 * (k[part, part] + k[part, part].T)  # the structure's block (the lift's coupling is off it)
+        strain.append(np.abs(np.real(np.einsum("in,ij,jn->n", xp.conj(), ks, xp))))
+    kinetic, strain = np.array(kinetic).T, np.array(strain).T
+    share = 0.5 * (kinetic / np.maximum(kinetic.sum(axis=1, keepdims=True), 1e-300)
+                   + strain / np.maximum(strain.sum(axis=1, keepdims=True), 1e-300))
     order = np.lexsort((w.real, w.imag))
-    return ElasticRoots(float(theta0), w[order], shares[order], tr)
+    return ElasticRoots(float(theta0), w[order], share[order], tr)
 
 
 def lag_damping_ratio(blade: ElasticBlade, theta0: float, modes=(3, 3, 2)) -> float:

@@ -84,7 +84,7 @@ def _elastic_blade(blade, scale, k_m, nu_phi, torsion, length, lock, n, lift_slo
 
 
 def labels(r: ElasticRoots, hinged: bool) -> list[str]:
-    """A label for each root of ``r`` (its order): the part holding most of its kinetic energy and its rank by
+    """A label for each root of ``r`` (its order): the part holding the largest share of its energy and its rank by
     frequency among that part's roots of non-negative frequency — f0, l0 the rigid flap and lag modes of a hinged
     blade (its lowest flap- and lag-dominated roots), f1, l1 … the elastic ones, F1 … torsion; a real root adds
     "(real)", a root of negative frequency the label of its conjugate."""
