@@ -6,6 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from rotorflutter import load_blade as rf_load
 from rotorflutter.studies import rigid_flap_lag as fl
 
 BLADE = fl.FlapLagBlade(flap_frequency=1.15, lag_frequency=1.5, lock=5.0, solidity=0.1, drag=0.01)
@@ -207,3 +208,31 @@ def test_the_blade_parameters_are_plain_floats_for_the_book():
     b = fl.from_blade(bl, 1.0)
     assert all(type(getattr(b, k)) is float for k in ("flap_frequency", "lock", "solidity"))  # glued as text
     assert type(fl.hinged_lag_frequency(bl)) is float
+
+
+def test_a_blade_files_own_lag_frequency():
+    from rotorflutter.studies.lag_modes import lag_frequencies
+
+    bl = rf_load("parameters/uh60a.yaml")
+    assert fl.blade_lag_frequency(bl) == pytest.approx(fl.hinged_lag_frequency(bl), rel=1e-12)
+    span = bl.radius - bl.hinge_offset
+    ib_omega2 = bl.mass_per_length * span ** 3 / 3 * bl.rotor_speed ** 2
+    sprung = bl.with_(lag_spring=0.1 * ib_omega2)
+    assert fl.blade_lag_frequency(sprung) ** 2 == pytest.approx(fl.hinged_lag_frequency(bl) ** 2 + 0.1, rel=1e-12)
+    stiff = bl.with_(root="cantilever")
+    assert fl.blade_lag_frequency(stiff) == pytest.approx(lag_frequencies(stiff, 1)["elastic"][0], rel=1e-12)
+    with pytest.raises(ValueError, match="lag hinge at the rotor centre needs a lag_spring"):
+        fl.blade_lag_frequency(bl.with_(hinge_offset=0.0))
+    with pytest.raises(ValueError, match="lag_stiffness is not given"):
+        fl.blade_lag_frequency(stiff.with_(lag_stiffness=None))
+
+
+def test_the_own_lag_sentence_reads_for_every_answer():
+    from rotorflutter.book.report.flap_lag_findings import own_lag_sentence
+
+    s = own_lag_sentence("X", 0.271, 0.0, 12.0, False, [], -0.0087, -0.31, 0.5)
+    assert s.startswith("With its own lag (ν_ζ = 0.271/rev, no lag damper) at the chapter's collective, θ₀ = 12.0°")
+    assert "stays stable up to μ = 0.5" in s and "without lag, is stable" in s
+    s = own_lag_sentence("X", 1.0, 0.05, 8.0, True, [(0.031, 0.119), (0.4, None)], 0.01, -0.3, 0.5)
+    assert "lag damper 0.050 I_bΩ) at its file's collective" in s
+    assert "is unstable from μ = 0.031 to 0.119 and from μ = 0.400 up to 0.5." in s

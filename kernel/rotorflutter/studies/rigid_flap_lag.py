@@ -248,6 +248,24 @@ def hinged_lag_frequency(blade) -> float:
     return float(np.sqrt(rigid_flap_frequency(1.0, blade.hinge_offset / span) ** 2 - 1.0))  # flap's, less the 1/rev
 
 
+def blade_lag_frequency(blade) -> float:
+    """The lag frequency (per rev) a blade file gives its rigid flap–lag blade: a hinged blade's from its hinge
+    offset and ``lag_spring`` (ν_ζ² = 3e/(2(R − e)) + K_ζ/(I_bΩ²), I_b = m(R − e)³/3); a hingeless one's first
+    elastic lag mode (from ``lag_stiffness``, :mod:`rotorflutter.studies.lag_modes`). A one-line error where a
+    hingeless file gives no lag stiffness, or a centre-hinged one no lag spring."""
+    if blade.root == "hinged":
+        span = blade.radius - blade.hinge_offset
+        spring = (blade.lag_spring or 0.0) / (blade.mass_per_length * span ** 3 / 3.0 * blade.rotor_speed ** 2)
+        nu2 = hinged_lag_frequency(blade) ** 2 + spring
+        if nu2 <= 0.0:
+            raise ValueError(f"{blade.source}: a lag hinge at the rotor centre needs a lag_spring: without one the "
+                             "rigid lag has no stiffness")
+        return float(np.sqrt(nu2))
+    from .lag_modes import lag_frequencies
+
+    return float(lag_frequencies(blade, n_elastic=1)["elastic"][0])
+
+
 #: Blades of a rotor whose file gives no count (the UH-60A's four), for its solidity.
 DEFAULT_BLADES = 4
 

@@ -68,3 +68,22 @@ def forward_sentence(ranges: dict, mu_max: float, hover_unstable: dict) -> str:
         parts.append(f"at θ₀ = {which} {text}")
     s = "; ".join(parts)
     return s[0].upper() + s[1:] + "."
+
+
+def own_lag_sentence(name: str, lag_frequency: float, damper: float, collective_deg: float, from_file: bool, ranges,
+                     growth_with_lag: float, growth_flap_only: float, mu_max: float) -> str:
+    """What a blade's own lag adds in forward flight: its rigid flap–lag blade's unstable advance-ratio ranges
+    (``ranges`` of :func:`~rotorflutter.studies.flap_lag_forward.unstable_ranges`) against its flapping alone."""
+    where = "its file's collective" if from_file else "the chapter's collective"
+    damp = f", lag damper {damper:.3f} I_bΩ" if damper else ", no lag damper"
+    head = (f"With its own lag (ν_ζ = {lag_frequency:.3f}/rev{damp}) at {where}, θ₀ = {collective_deg:.1f}°, the "
+            f"rigid flap–lag blade of the {name} ")
+    if not ranges:
+        head += (f"stays stable up to μ = {mu_max:g}, its largest Floquet real part {growth_with_lag:.4f} per rev")
+    else:
+        bits = [f"from μ = {lo:.3f}" + (f" to {hi:.3f}" if hi is not None else f" up to {mu_max:g}")
+                for lo, hi in ranges]
+        head += "is unstable " + " and ".join(bits)
+    flap = ("stable" if growth_flap_only < 0 else "unstable")
+    return (head + f". Its flapping alone, without lag, is {flap} over the same advance ratios (largest real part "
+            f"{growth_flap_only:.4f} per rev).")
