@@ -39,7 +39,9 @@ def test_a_stiff_elastic_blade_on_root_springs_tends_to_the_rigid_blade():
                      modes=(4, 4, 0))
         low = np.sort_complex(r.roots[(r.roots.imag > 0) & (r.roots.imag < 2)])
         error.append(np.abs(low - reference).max())
-    assert error[1] < 1e-7 and error[1] < error[0] / 50  # the elastic blade's share of the compliance, ∝ 1/EI
+    # the error is the elastic blade's share of the root-to-tip compliance, L/(3EI) against the hub spring's 1/k
+    share = (1 / 3e4) / (1 / 3e4 + 3 / (rigid.flap_frequency ** 2 - 1))
+    assert error[1] < 2 * share and 50 < error[0] / error[1] < 200
 
 
 def test_in_vacuum_at_zero_pitch_the_frequencies_are_the_rotating_beams():

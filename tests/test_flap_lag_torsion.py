@@ -96,3 +96,25 @@ def test_the_lag_effect_sentence_covers_every_case():
     assert s.endswith("it is stable in hover up to θ₀ = 20°.")
     s = fd.lag_effect_sentence(None, _c(0.0, "F1", 5.0), t, "X")
     assert "X is stable in hover up to θ₀ = 20°; without them" in s and "is unstable already at zero pitch" in s
+
+
+@pytest.mark.parametrize("coupling", [0.3, 0.8])
+def test_hub_and_blade_keeps_the_frequencies_and_splits_the_compliance(coupling):
+    b = flt.hub_and_blade(1.15, 1.5, coupling, functions=5)
+    r = el.roots(el.ElasticBlade(**{**b.__dict__, "lock": 0.0}), 0.0, (5, 5, 0))
+    first = {p: min(s.imag for i, s in enumerate(r.roots) if s.imag > 0 and r.part(i) == p) for p in ("flap", "lag")}
+    assert first["flap"] == pytest.approx(1.15, rel=1e-9) and first["lag"] == pytest.approx(1.5, rel=1e-9)
+    for ei, k in zip((b.flap_stiffness, b.lag_stiffness), b.root_springs):  # R = (1/(3EI)) / (1/(3EI) + 1/k̄), k̄ = k/3
+        assert (1 / (3 * ei)) / (1 / (3 * ei) + 3 / k) == pytest.approx(coupling, rel=1e-12)
+
+
+def test_hub_and_blade_tends_to_its_limits():
+    cantilever = flt.hub_and_blade(1.15, 1.5, 1.0)
+    assert cantilever.root == "cantilever" and (cantilever.flap_stiffness, cantilever.lag_stiffness) == \
+        pytest.approx(el.stiffness_for_frequencies(1.15, 1.5))
+    near = flt.hub_and_blade(1.15, 1.5, 0.995)  # nearly all in the blade: the cantilever's stiffness
+    assert near.flap_stiffness == pytest.approx(cantilever.flap_stiffness, rel=0.05)
+    rigid_like = flt.hub_and_blade(1.15, 1.5, 1e-4)  # nearly all in the hub: the rigid blade's springs
+    assert rigid_like.root_springs == pytest.approx((1.15 ** 2 - 1, 1.5 ** 2), rel=2e-3)
+    with pytest.raises(ValueError, match="coupling R must be above 0"):
+        flt.hub_and_blade(1.15, 1.5, 0.0)

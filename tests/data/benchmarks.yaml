@@ -685,9 +685,10 @@ elastic_flap_lag:
     the same equations solved two ways (one Ritz function against the 2-degree-of-freedom model; twelve against the
     rotating beam's twelve): round-off
   stiffened_lag_frequency: 1.1
-  stiffened_stiffness: 1.0e4
+  stiffened_stiffness: 1.0e6
   stiffened_tolerance: 1.0e-7
   stiffened_tolerance_reason: >-
-    the elastic blade's share of the compliance falls as 1/EI: 5e-7 at 1e2, 5e-9 at 1e4 (m L⁴ Ω²)
+    the elastic blade's own share of the root-to-tip compliance, L/(3EI) against the hub springs' 1/k, falls as
+    1/EI: the roots differ by 4e-4 at EI = 1e2, 4e-6 at 1e4 and 4e-8 at 1e6 (m L⁴ Ω²)
   vacuum_tolerance: 1.0e-9
   vacuum_tolerance_reason: "a gyroscopic system's roots are imaginary; the eigenvalues' round-off"

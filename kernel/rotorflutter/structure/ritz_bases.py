@@ -12,15 +12,25 @@ import numpy as np
 from .shapes import beam_roots, bending_shape, torsion_shape
 
 
+#: The Ritz bases of :func:`bending_basis`: the root conditions, and 'sprung' — the rigid mode x on the hinge with
+#: clamped–free modes, whose root slope is the rigid mode's alone (a root spring acts on it; their root moment is
+#: free, as a stiff spring's is).
+BASES = ("hinged", "cantilever", "sprung")
+
+
 def bending_basis(root: str, n: int, x):
-    """[shapes, slopes, curvatures], each (len(x), n): n Ritz bending functions at x ∈ [0, 1], the non-rotating modes
-    of the root condition, a hinged root's first being the rigid mode x."""
+    """[shapes, slopes, curvatures], each (len(x), n): n Ritz bending functions at x ∈ [0, 1]: the non-rotating
+    modes of the root condition, a hinged root's first being the rigid mode x ('sprung': the rigid mode x and the
+    clamped–free modes, see :data:`BASES`)."""
+    if root not in BASES:
+        raise ValueError(f"bending basis must be one of {BASES}, got {root!r}")
     x = np.asarray(x, float)
     if n == 0:
         return [np.zeros((x.size, 0))] * 3
-    rigid = root == "hinged"
-    betas = beam_roots(root, n - rigid) if n - rigid > 0 else []
-    cols = [[bending_shape(root, b, x, derivative=d) for b in betas] for d in (0, 1, 2)]
+    rigid = root in ("hinged", "sprung")
+    shapes = "cantilever" if root == "sprung" else root
+    betas = beam_roots(shapes, n - rigid) if n - rigid > 0 else []
+    cols = [[bending_shape(shapes, b, x, derivative=d) for b in betas] for d in (0, 1, 2)]
     if rigid:
         cols[0].insert(0, x.copy())
         cols[1].insert(0, np.ones_like(x))

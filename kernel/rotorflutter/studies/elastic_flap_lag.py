@@ -5,7 +5,7 @@ The uniform beam of length L rotates at Ω about an axis e L inboard of its root
 springs); s = r/L − e ∈ [0, 1] runs from the root, lengths are in L, time in 1/Ω (per rev), forces per length in
 m L Ω². Flap w (up), lag v (positive when the blade lags, against the rotation) and elastic twist φ (nose up) are
 expanded in Ritz functions: the non-rotating bending modes of the root condition (a hinged root adds the rigid mode
-s) for w and v, the clamped–free torsion modes sin((n − ½)πs) for φ.
+s; with root springs the rigid mode and clamped–free modes) for w and v, the clamped–free torsion modes sin((n − ½)πs) for φ.
 
 **Structure** (energies over m L³ Ω²). The principal bending stiffnesses EI₁ (flatwise) and EI₂ (edgewise), over
 m L⁴ Ω², turn with the local pitch Θ(s) = θ₀ + φ₀(s): with the curvature κ = (w″, v″) the flatwise and edgewise
@@ -21,7 +21,8 @@ pull), so a centre-hinged rigid lag mode has no centrifugal stiffness. Torsion h
 the propeller moment ½ k_m² sin²Θ (thin section: the flatwise radius of gyration is neglected), so its first
 rotating frequency at zero pitch is :math:`\nu_\phi^2 = 1 + GJ(\pi/2)^2/(m k_m^2 L^2\Omega^2)`. A hinged root adds
 series hub and blade root springs in (β, ζ) as in :mod:`rotorflutter.studies.rigid_flap_lag` (R there) and an
-optional lag damper.
+optional lag damper, acting on the hinge rotations w′(0), v′(0) (the rigid functions' and the elastic ones' root
+slopes together).
 
 **Coriolis.** Flap shortens the blade's radial reach by u = −∫₀ˢ w′ δw′: about the trim slope w₀′ an element moves
 radially at u̇ = −∫₀ˢ w₀′ẇ′, and the in-plane Coriolis force 2 u̇ (a blade element moving inward leads) enters the
@@ -182,9 +183,13 @@ class _Model:
             raise ValueError(f"elastic flap–lag blade: need at least one flap function (and none or more lag and "
                              f"torsion functions), got {modes}")
         self.blade, self.theta0, self.sizes = blade, float(theta0), (nw, nv, nt)
-        self.phi = bending_basis(blade.root, nw, _GX)
-        self.psi = bending_basis(blade.root, nv, _GX)
+        # a hinge with springs: the rigid mode and clamped–free functions (a stiff spring's root moment is free)
+        self.basis = "sprung" if blade.root == "hinged" and any(blade.root_springs) else blade.root
+        self.phi = bending_basis(self.basis, nw, _GX)
+        self.psi = bending_basis(self.basis, nv, _GX)
         self.chi = torsion_basis(nt, _GX)
+        zero = np.zeros(1)
+        self.root_slopes = (bending_basis(self.basis, nw, zero)[1][0], bending_basis(self.basis, nv, zero)[1][0])
         self.x = blade.offset + _GX
         self.tau = 0.5 * (1.0 - _GX ** 2) + blade.offset * (1.0 - _GX)
 
@@ -208,12 +213,12 @@ class _Model:
         kww = self.integral(cp, cp, k[:, 0, 0]) + self.integral(dp, dp, self.tau)
         kvv = self.integral(cq, cq, k[:, 1, 1]) + self.integral(dq, dq, self.tau) - self.integral(ps, ps)
         kwv = self.integral(cp, cq, k[:, 0, 1])
-        if self.blade.root == "hinged":
+        if self.blade.root == "hinged":  # the springs act on the hinge rotations w′(0), v′(0) of every function
             s = self.springs(self.theta0)
-            kww[0, 0] += s[0, 0]
-            if self.sizes[1]:
-                kvv[0, 0] += s[1, 1]
-                kwv[0, 0] += s[0, 1]
+            sw, sv = self.root_slopes
+            kww += s[0, 0] * np.outer(sw, sw)
+            kvv += s[1, 1] * np.outer(sv, sv)
+            kwv += s[0, 1] * np.outer(sw, sv)
         return np.block([[kww, kwv], [kwv.T, kvv]])
 
     def trim(self, iterations: int = 100, tolerance: float = 1e-13) -> ElasticTrim:
@@ -246,7 +251,7 @@ class _Model:
         else:
             raise RuntimeError("elastic flap–lag blade: the trim's twist did not converge")
         one = np.ones(1)
-        tip = [(bending_basis(b.root, nw, one)[0] @ q[:nw])[0], (bending_basis(b.root, nv, one)[0] @ q[nw:])[0],
+        tip = [(bending_basis(self.basis, nw, one)[0] @ q[:nw])[0], (bending_basis(self.basis, nv, one)[0] @ q[nw:])[0],
                (torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
         return ElasticTrim(lam, q[:nw], q[nw:], twist, *map(float, tip))
 
@@ -270,7 +275,7 @@ class _Model:
         tail = np.empty((_GX.size, nv))
         for i, s in enumerate(_GX):
             xi = s + (1.0 - s) * _IX
-            tail[i] = (1.0 - s) * (_IW @ bending_basis(b.root, nv, xi)[0])
+            tail[i] = (1.0 - s) * (_IW @ bending_basis(self.basis, nv, xi)[0])
         p = self.integral(tail, dp, w0s)  # (nv, nw)
         c[v, w] += 2.0 * p
         c[w, v] -= 2.0 * p.T
@@ -279,8 +284,9 @@ class _Model:
         c[w, v] += self.integral(pp, ps, g6 * (2 * theta_x * x - lp))
         c[v, v] += self.integral(ps, ps, g6 * (theta_x * lp + 2 * delta * x))
         c[v, w] -= self.integral(ps, pp, g6 * (theta_x * x - 2 * lp))
-        if b.root == "hinged" and nv:
-            c[nw, nw] += b.lag_damper / 3.0
+        if b.root == "hinged" and nv:  # the damper's moment −c v̇′(0) about the lag hinge
+            sv = self.root_slopes[1]
+            c[v, v] += b.lag_damper / 3.0 * np.outer(sv, sv)
         if nt:
             kappa = np.column_stack([cp @ tr.flap, cq @ tr.lag])
             _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)

@@ -131,3 +131,39 @@ def reduced_frequency(blade: ElasticBlade, frequency: float, station: float = 0.
     """k = ω b / U of a root of ``frequency`` (per rev) at the fraction ``station`` of the beam: ν c̄ / (2(e + s)).
     The quasi-steady strips (C(k) = 1) hold for k well below 0.1."""
     return float(abs(frequency) * blade.chord / (2.0 * (blade.offset + station)))
+
+
+def hub_and_blade(flap_frequency: float, lag_frequency: float, coupling: float, functions: int = 5,
+                  **parameters) -> ElasticBlade:
+    """Hodges and Ormiston's variable structural coupling: an elastic blade on hub springs (flap and lag, inboard of
+    the pitch bearing, so they do not turn with the pitch; the blade's stiffness does) whose first rotating flap and
+    lag frequencies at zero pitch are ``flap_frequency`` and ``lag_frequency`` (per rev), with the blade's share R =
+    ``coupling`` of the root-to-tip compliance. R is the rigid model's: a tip force P bends the blade by
+    PL³/(3EI) and turns the hub spring k by PL/k, so R = (L/(3EI)) / (L/(3EI) + 1/k) in each direction. R = 1 is
+    the cantilever (:func:`~rotorflutter.studies.elastic_flap_lag.stiffness_for_frequencies`); as R → 0 the blade
+    stiffens into the rigid flap–lag blade on its springs. ``functions`` Ritz functions per bending direction (the
+    rigid mode among them) set the frequencies; ``parameters`` are the other :class:`ElasticBlade` fields."""
+    from dataclasses import replace
+
+    from scipy.optimize import brentq
+
+    from .elastic_flap_lag import stiffness_for_frequencies
+
+    if not 0.0 < coupling <= 1.0:
+        raise ValueError(f"hub_and_blade: the coupling R must be above 0 and at most 1, got {coupling!r} (R = 0 is "
+                         "the rigid blade of rotorflutter.studies.rigid_flap_lag)")
+    if coupling == 1.0:
+        return ElasticBlade(*stiffness_for_frequencies(flap_frequency, lag_frequency), **parameters)
+    ratio = 9.0 * coupling / (1.0 - coupling)  # the hub spring (per rev² over I_bΩ²) per unit EI/(m L⁴Ω²)
+    probe = ElasticBlade(1.0, 1.0, root="hinged", root_springs=(ratio, ratio), lock=0.0)
+
+    def first(part, log_ei):
+        ei = float(np.exp(log_ei))
+        b = replace(probe, flap_stiffness=ei, lag_stiffness=ei, root_springs=(ratio * ei, ratio * ei))
+        r = roots(b, 0.0, (functions, functions, 0))
+        return min(s.imag for i, s in enumerate(r.roots) if s.imag > 1e-9 and r.part(i) == part)
+
+    ei_flap = float(np.exp(brentq(lambda x: first("flap", x) - flap_frequency, -12.0, 12.0, xtol=1e-13)))
+    ei_lag = float(np.exp(brentq(lambda x: first("lag", x) - lag_frequency, -12.0, 12.0, xtol=1e-13)))
+    return ElasticBlade(ei_flap, ei_lag, root="hinged", root_springs=(ratio * ei_flap, ratio * ei_lag),
+                        **{"coupling": 0.0, **parameters})

@@ -33,10 +33,10 @@ def agree(a, b) -> bool:
     return abs(a["theta"] - b["theta"]) <= tol
 
 
-def critical_table(rows, mode_sets, theta_max: float) -> str:
+def critical_table(rows, mode_sets, theta_max: float, first: str = "lag") -> str:
     """``rows``: [(in-plane words, torsion words, [result per mode set])]: a Markdown table with a column per mode
-    set and whether the two largest agree."""
-    head = "| lag | torsion | " + " | ".join(f"{a}+{b}+{c} functions" for a, b, c in mode_sets) + \
+    set and whether the two largest agree; ``first`` heads the first column."""
+    head = f"| {first} | torsion | " + " | ".join(f"{a}+{b}+{c} functions" for a, b, c in mode_sets) + \
         " | the two largest agree |"
     out = [head, "|" + "---|" * (3 + len(mode_sets))]
     for lag, torsion, results in rows:
