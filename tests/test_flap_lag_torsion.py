@@ -118,3 +118,32 @@ def test_hub_and_blade_tends_to_its_limits():
     assert rigid_like.root_springs == pytest.approx((1.15 ** 2 - 1, 1.5 ** 2), rel=2e-3)
     with pytest.raises(ValueError, match="coupling R must be above 0"):
         flt.hub_and_blade(1.15, 1.5, 0.0)
+
+
+def test_the_forward_sentence_says_whether_the_answer_is_converged():
+    s = fd.forward_sentence("the X", 8.0, [], [], 0.4, more=[(0.136, None)], more_sets=(7, 7, 4))
+    assert s == ("At θ₀ = 8.0° the X is stable up to μ = 0.4 with its lag, and stable up to μ = 0.4 without it (flap "
+                 "and torsion only); with 7+7+4 functions it is unstable from μ = 0.136 up to μ = 0.4 with its lag, so "
+                 "that answer is not converged in the functions.")
+    s = fd.forward_sentence("the X", 6.0, [(0.0, 0.21)], [(0.3, None)], 0.4, more=[(0.0, 0.215)], more_sets=(5, 5, 3))
+    assert "is unstable already in hover to μ = 0.210 with its lag" in s and "unstable from μ = 0.300 up to μ = 0.4" in s
+    assert s.endswith("with 5+5+3 functions the answer with lag is the same.")
+
+
+def test_a_trim_beyond_moderate_deflections_is_refused_and_bounds_the_search():
+    # a soft lag spring at the rotor centre: the drag swings the blade far back as the collective rises
+    soft = el.ElasticBlade(0.0007, 0.02, torsion_frequency=4.0, torsion_inertia=0.01, chord=0.05, lock=7.0,
+                           root="hinged", root_springs=(0.0, 0.02))
+    with pytest.raises(el.TrimLimitError, match="beyond the moderate deflections"):
+        el.roots(soft, math.radians(20), (3, 3, 2))
+    limit = flt.valid_collective(soft, math.radians(20), (3, 3, 2), points=11)
+    assert 0 < limit < math.radians(20)
+    el.roots(soft, limit, (3, 3, 2))  # just inside: a trim
+    c = flt.critical_collective(soft, math.radians(20), (3, 3, 2), points=11)
+    assert c is None or c["theta"] is None or c["theta"] <= limit
+    if c is not None and c["theta"] is None:
+        assert fd.critical_cell(c, math.radians(20)) == f"stable to {math.degrees(limit):.1f}° (the trim's limit)"
+    cell = fd.critical_cell({"theta": None, "limit": math.radians(12.34)}, math.radians(20))
+    assert cell == "stable to 12.3° (the trim's limit)"
+    text = fd.lag_effect_sentence({"theta": None, "limit": math.radians(12.34)}, None, math.radians(20), "X")
+    assert "stable in hover up to θ₀ = 12.3°, where its trim leaves the moderate deflections" in text

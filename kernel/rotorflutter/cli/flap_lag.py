@@ -47,6 +47,8 @@ def _degrees(name: str, value: float, low: float) -> float:
 def _critical_dict(c):
     if c is None:
         return None
+    if c["theta"] is None:
+        return {"collective_deg": None, "trim_limit_deg": math.degrees(c["limit"])}
     return {"collective_deg": math.degrees(c["theta"]), "label": c["label"], "part": c["part"],
             "root_per_rev": {"real": c["root"].real, "imag": c["root"].imag},
             "energy_shares": dict(zip(("flap", "lag", "torsion"), (float(x) for x in c["shares"])))}

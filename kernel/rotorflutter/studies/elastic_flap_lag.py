@@ -50,6 +50,7 @@ energy fractions, as the flutter model's labels).
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -64,6 +65,14 @@ _IX, _IW = np.polynomial.legendre.leggauss(40)  # inner rule of the Coriolis int
 _IX, _IW = 0.5 * (_IX + 1.0), 0.5 * _IW
 
 PARTS = ("flap", "lag", "torsion")
+#: The largest trim slope (rad) of the flap or the lag, and the largest trim twist (rad), that the linear trim and
+#: the moderate-deflection couplings are taken to hold for: beyond them :class:`TrimLimitError`.
+TRIM_SLOPE_LIMIT, TRIM_TWIST_LIMIT = 0.5, 0.3
+
+
+class TrimLimitError(ValueError):
+    """The trim deflects the blade beyond :data:`TRIM_SLOPE_LIMIT` or :data:`TRIM_TWIST_LIMIT`: the linear model
+    does not describe it."""
 
 
 @dataclass(frozen=True)
@@ -150,8 +159,8 @@ def rigid_equivalent(rigid: FlapLagBlade) -> ElasticBlade:
 
 @dataclass(frozen=True)
 class ElasticTrim:
-    """The hover trim: inflow λ (over ΩR), the Ritz coordinates of the steady flap, lag and twist, and the tip
-    values (flap and lag over L, twist in rad)."""
+    """The trim: inflow λ (over ΩR), the Ritz coordinates of the steady flap, lag and twist, the tip values (flap
+    and lag over L, twist in rad), and in forward flight the cyclic pitch θ1c, θ1s (rad; 0 in hover)."""
 
     inflow: float
     flap: np.ndarray
@@ -160,6 +169,8 @@ class ElasticTrim:
     tip_flap: float
     tip_lag: float
     tip_twist: float
+    theta_1c: float = 0.0
+    theta_1s: float = 0.0
 
 
 def _inflow(blade, theta_x):
@@ -193,6 +204,15 @@ class _Model:
         self.x = blade.offset + _GX
         self.tau = 0.5 * (1.0 - _GX ** 2) + blade.offset * (1.0 - _GX)
 
+    @functools.cached_property
+    def lag_tails(self):
+        """∫ₛ¹ ψ_j at the Gauss points (len, nv): the lag functions' tails of the Coriolis integral."""
+        nv = self.sizes[1]
+        tail = np.empty((_GX.size, nv))
+        for i, s in enumerate(_GX):
+            tail[i] = (1.0 - s) * (_IW @ bending_basis(self.basis, nv, s + (1.0 - s) * _IX)[0])
+        return tail
+
     def integral(self, a, b, weight=1.0):
         return (a * (_GW * weight)[:, None]).T @ b
 
@@ -206,15 +226,16 @@ class _Model:
         rigid = FlapLagBlade(flap_frequency=np.sqrt(kb + 1.0), lag_frequency=np.sqrt(kz), coupling=b.coupling)
         return structural_stiffness(rigid, theta0) / 3.0
 
-    def bending_stiffness(self, theta_x):
-        """The flap–lag stiffness (nw + nv square) at the pitch Θ(s)."""
+    def bending_stiffness(self, theta_x, spring_pitch=None):
+        """The flap–lag stiffness (nw + nv square) at the pitch Θ(s); the root springs turned by ``spring_pitch``
+        (default the collective)."""
         k, _, _ = turned_stiffness(self.blade.flap_stiffness, self.blade.lag_stiffness, theta_x)
         (_, dp, cp), (ps, dq, cq) = self.phi, self.psi
         kww = self.integral(cp, cp, k[:, 0, 0]) + self.integral(dp, dp, self.tau)
         kvv = self.integral(cq, cq, k[:, 1, 1]) + self.integral(dq, dq, self.tau) - self.integral(ps, ps)
         kwv = self.integral(cp, cq, k[:, 0, 1])
         if self.blade.root == "hinged":  # the springs act on the hinge rotations w′(0), v′(0) of every function
-            s = self.springs(self.theta0)
+            s = self.springs(self.theta0 if spring_pitch is None else spring_pitch)
             sw, sv = self.root_slopes
             kww += s[0, 0] * np.outer(sw, sw)
             kvv += s[1, 1] * np.outer(sv, sv)
@@ -238,9 +259,10 @@ class _Model:
             if nt == 0:
                 break
             kappa = np.column_stack([cp @ q[:nw], cq @ q[nw:]])
-            _, d, _ = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
+            _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
             torque = 0.5 * k2 * np.sin(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
-            slope = k2 * np.cos(2 * theta_x)  # the propeller moment's, for a Newton step on the twist
+            # the torque's slope in the twist (the propeller moment's and the bending–torsion one's), for Newton
+            slope = k2 * np.cos(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)
             kt = gj * self.integral(dch, dch) + self.integral(ch, ch, slope)
             new = twist + np.linalg.solve(kt, -(gj * self.integral(dch, dch) @ twist
                                                 + self.integral(ch, torque[:, None])[:, 0]))
@@ -248,42 +270,65 @@ class _Model:
             twist = new
             if done:
                 break
+            if np.abs(ch @ twist).max() > 2.0 * TRIM_TWIST_LIMIT:
+                self.check_trim(q, twist)  # raises: the iteration has left the moderate twists
         else:
-            raise RuntimeError("elastic flap–lag blade: the trim's twist did not converge")
+            raise TrimLimitError(f"elastic flap–lag blade: at θ₀ = {np.degrees(self.theta0):.1f}° the trim's twist "
+                                 "does not settle: the bending–torsion moment of the trim outgrows the torsion "
+                                 "stiffness, beyond the linear model")
+        self.check_trim(q, twist)
         one = np.ones(1)
         tip = [(bending_basis(self.basis, nw, one)[0] @ q[:nw])[0], (bending_basis(self.basis, nv, one)[0] @ q[nw:])[0],
                (torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
         return ElasticTrim(lam, q[:nw], q[nw:], twist, *map(float, tip))
 
-    def matrices(self, tr: ElasticTrim):
-        """(M, C, K) of the perturbation about the trim ``tr``."""
+    def check_trim(self, q, twist):
+        """:class:`TrimLimitError` where the trim's slopes or twist pass the limits of the linear model."""
+        nw = self.sizes[0]
+        slope = max(np.abs(self.phi[1] @ q[:nw]).max(), np.abs(self.psi[1] @ q[nw:]).max(initial=0.0))
+        turn = np.abs(self.chi[0] @ twist).max(initial=0.0)
+        if slope > TRIM_SLOPE_LIMIT or turn > TRIM_TWIST_LIMIT:
+            raise TrimLimitError(
+                f"elastic flap–lag blade: at θ₀ = {np.degrees(self.theta0):.1f}° the trim turns the blade by "
+                f"{slope:.2f} rad in bending and {turn:.2f} rad in twist, beyond the moderate deflections "
+                f"({TRIM_SLOPE_LIMIT:g} and {TRIM_TWIST_LIMIT:g} rad) the linear model holds for")
+
+    def matrices(self, tr: ElasticTrim, mu: float = 0.0, psi: float = 0.0):
+        """(M, C, K) of the perturbation about the trim ``tr``, in hover, or at azimuth ψ and advance ratio μ (the
+        strips of :mod:`rotorflutter.studies.elastic_flap_lag_forward`, with the trim's cyclic pitch)."""
         b, (nw, nv, nt) = self.blade, self.sizes
         g6, delta = b.lock / 6.0, b.drag / b.lift_slope
-        (pp, dp, cp), (ps, _, cq), (ch, dch) = self.phi, self.psi, self.chi
-        theta_x = self.theta0 + ch @ tr.twist
+        (pp, dp, cp), (ps, dq, cq), (ch, dch) = self.phi, self.psi, self.chi
+        cyclic = tr.theta_1c * np.cos(psi) + tr.theta_1s * np.sin(psi)
+        theta_x = self.theta0 + ch @ tr.twist + cyclic
         lp, x = tr.inflow * (1.0 + b.offset), self.x
+        mu_l, cps, sps = mu * (1.0 + b.offset), np.cos(psi), np.sin(psi)
+        w0s = dp @ tr.flap  # the trim slope w₀′
+        ut, up = x + mu_l * sps, lp + mu_l * w0s * cps  # the trim's u_T, u_P at the strips
         n = nw + nv + nt
         w, v, t = slice(0, nw), slice(nw, nw + nv), slice(nw + nv, n)
         m = np.zeros((n, n))
         m[w, w], m[v, v] = self.integral(pp, pp), self.integral(ps, ps)
         m[t, t] = b.torsion_inertia ** 2 * self.integral(ch, ch)
         k = np.zeros((n, n))
-        k[:nw + nv, :nw + nv] = self.bending_stiffness(theta_x)
+        k[:nw + nv, :nw + nv] = self.bending_stiffness(theta_x, self.theta0 + cyclic)
         c = np.zeros((n, n))
         # Coriolis: P_ji = ∫ ψ_j(s) ∫₀ˢ w₀′ φ_i′ = ∫ w₀′(s) φ_i′(s) ∫ₛ¹ ψ_j  (by parts)
-        w0s = dp @ tr.flap
-        tail = np.empty((_GX.size, nv))
-        for i, s in enumerate(_GX):
-            xi = s + (1.0 - s) * _IX
-            tail[i] = (1.0 - s) * (_IW @ bending_basis(self.basis, nv, xi)[0])
-        p = self.integral(tail, dp, w0s)  # (nv, nw)
+        p = self.integral(self.lag_tails, dp, w0s)  # (nv, nw)
         c[v, w] += 2.0 * p
         c[w, v] -= 2.0 * p.T
-        # aerodynamics (quasi-steady strips)
-        c[w, w] += self.integral(pp, pp, g6 * x)
-        c[w, v] += self.integral(pp, ps, g6 * (2 * theta_x * x - lp))
-        c[v, v] += self.integral(ps, ps, g6 * (theta_x * lp + 2 * delta * x))
-        c[v, w] -= self.integral(ps, pp, g6 * (theta_x * x - 2 * lp))
+        # aerodynamics (quasi-steady strips): δu_T = −v̇ − μ cosψ v′, δu_P = ẇ + μ cosψ w′ + μ w₀′ sinψ v′
+        fa, fb = 2 * theta_x * ut - up, -ut  # ∂F_w/∂u_T, ∂F_w/∂u_P (over γ/6)
+        ga, gb = theta_x * up + 2 * delta * ut, theta_x * ut - 2 * up  # ∂F_v/∂u_T, ∂F_v/∂u_P
+        c[w, w] -= self.integral(pp, pp, g6 * fb)
+        c[w, v] += self.integral(pp, ps, g6 * fa)
+        c[v, v] += self.integral(ps, ps, g6 * ga)
+        c[v, w] -= self.integral(ps, pp, g6 * gb)
+        if mu_l:
+            k[w, w] -= self.integral(pp, dp, g6 * fb * mu_l * cps)
+            k[w, v] += self.integral(pp, dq, g6 * mu_l * (fa * cps - fb * w0s * sps))
+            k[v, w] -= self.integral(ps, dp, g6 * gb * mu_l * cps)
+            k[v, v] += self.integral(ps, dq, g6 * mu_l * (ga * cps - gb * w0s * sps))
         if b.root == "hinged" and nv:  # the damper's moment −c v̇′(0) about the lag hinge
             sv = self.root_slopes[1]
             c[v, v] += b.lag_damper / 3.0 * np.outer(sv, sv)
@@ -297,12 +342,12 @@ class _Model:
             k[t, t] = (b.torsion_stiffness * self.integral(dch, dch)
                        + self.integral(ch, ch, b.torsion_inertia ** 2 * np.cos(2 * theta_x)
                                        + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)))
-            k[w, t] -= self.integral(pp, ch, g6 * x ** 2)  # the twist's lift, in flap and (tilted) in lag
-            k[v, t] -= self.integral(ps, ch, g6 * lp * x)
+            k[w, t] -= self.integral(pp, ch, g6 * ut ** 2)  # the twist's lift, in flap and (tilted) in lag
+            k[v, t] -= self.integral(ps, ch, g6 * up * ut)
             half = 0.5 * b.chord  # the pitch rate's lift (u_P loses (c̄/2)φ̇) and its damping moment
-            c[w, t] -= self.integral(pp, ch, g6 * half * x)
-            c[v, t] += self.integral(ps, ch, g6 * half * (theta_x * x - 2 * lp))
-            c[t, t] += self.integral(ch, ch, np.pi * b.lock * b.chord ** 2 / (24.0 * b.lift_slope) * x)
+            c[w, t] += self.integral(pp, ch, g6 * half * fb)
+            c[v, t] += self.integral(ps, ch, g6 * half * gb)
+            c[t, t] += self.integral(ch, ch, np.pi * b.lock * b.chord ** 2 / (24.0 * b.lift_slope) * ut)
         return m, c, k
 
 

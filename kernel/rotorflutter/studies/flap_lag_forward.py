@@ -198,10 +198,14 @@ def unstable_ranges(blade: FlapLagBlade, theta0: float, advance_ratios, steps: i
     between the grid's ``advance_ratios``; lo = the first grid value where the grid starts unstable, hi = None where
     the blade is still unstable at the last one. ``growth``: the grid's :func:`growth_against_advance_ratio`, if
     the caller has it already."""
-    mus = [float(m) for m in advance_ratios]
+    return advance_ratio_ranges(lambda mu: float(exponents(blade, theta0, mu, steps).real.max()), advance_ratios,
+                                tolerance, growth)
 
-    def top(mu):
-        return float(exponents(blade, theta0, mu, steps).real.max())
+
+def advance_ratio_ranges(top, advance_ratios, tolerance: float, growth=None) -> list[tuple[float, float | None]]:
+    """The intervals of the advance ratios on which ``top(μ)`` (the largest real part) is positive, each end bisected
+    to ``tolerance`` (see :func:`unstable_ranges`)."""
+    mus = [float(m) for m in advance_ratios]
 
     def cross(a, b, rising):
         while b - a > tolerance:

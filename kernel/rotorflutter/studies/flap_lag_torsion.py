@@ -106,16 +106,23 @@ def critical_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), 
                         tolerance: float = 1e-5):
     """The first instability on the way up from zero collective: the lowest θ₀ (rad, up to ``theta_max``) at which
     any root — oscillatory or real — has a positive real part, bracketed on ``points`` collectives and bisected to
-    ``tolerance``; a real part counts from :data:`GROWTH_TOLERANCE` (below it, round-off of a neutral root). Returns
-    None (stable throughout) or a dict: ``theta`` (rad; 0 when already unstable at zero
-    pitch), ``root`` (per rev, just past the boundary), ``shares`` (its flap, lag and torsion energy) and ``part``."""
+    ``tolerance``; a real part counts from :data:`GROWTH_TOLERANCE` (below it, round-off of a neutral root).
+
+    Returns None (stable throughout) or a dict: ``theta`` (rad; 0 when already unstable at zero pitch), ``root``
+    (per rev, just past the boundary), ``shares`` (its flap, lag and torsion energy), ``part`` and ``label``. Where
+    the trim leaves the linear model's moderate deflections first (:func:`valid_collective`), ``theta`` is None and
+    ``limit`` (rad) says where: stable up to there, unknown beyond."""
+    limit = valid_collective(blade, theta_max, modes, points)
     grid = np.linspace(0.0, theta_max, int(points))
+    grid = np.append(grid[grid < limit], limit) if limit < theta_max else grid
     found = None
     for k, t in enumerate(grid):
         if roots(blade, t, modes).growth > GROWTH_TOLERANCE:
             found = k
             break
     if found is None:
+        if limit < theta_max:
+            return {"theta": None, "limit": float(limit), "root": None, "shares": None, "part": None, "label": None}
         return None
     lo, hi = (0.0, 0.0) if found == 0 else (grid[found - 1], grid[found])
     while hi - lo > tolerance:
@@ -124,7 +131,8 @@ def critical_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), 
     r = roots(blade, hi, modes)
     i = int(np.argmax(r.roots.real + 1e-12 * (r.roots.imag >= 0)))
     return {"theta": float(0.5 * (lo + hi)) if found else 0.0, "root": complex(r.roots[i]),
-            "shares": r.shares[i].copy(), "part": r.part(i), "label": labels(r, blade.root == "hinged")[i]}
+            "shares": r.shares[i].copy(), "part": r.part(i), "label": labels(r, blade.root == "hinged")[i],
+            "limit": None}
 
 
 def reduced_frequency(blade: ElasticBlade, frequency: float, station: float = 0.75) -> float:
@@ -167,3 +175,31 @@ def hub_and_blade(flap_frequency: float, lag_frequency: float, coupling: float, 
     ei_lag = float(np.exp(brentq(lambda x: first("lag", x) - lag_frequency, -12.0, 12.0, xtol=1e-13)))
     return ElasticBlade(ei_flap, ei_lag, root="hinged", root_springs=(ratio * ei_flap, ratio * ei_lag),
                         **{"coupling": 0.0, **parameters})
+
+
+
+def valid_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), points: int = 41,
+                     tolerance: float = 1e-4) -> float:
+    """The highest collective (rad, at most ``theta_max``) up to which the trim stays within the linear model's
+    moderate deflections (:class:`~rotorflutter.studies.elastic_flap_lag.TrimLimitError` beyond), bracketed on
+    ``points`` collectives from zero and bisected; 0 if even zero pitch passes them."""
+    from .elastic_flap_lag import TrimLimitError
+
+    def ok(t):
+        try:
+            roots(blade, t, modes)
+        except TrimLimitError:
+            return False
+        return True
+
+    grid = np.linspace(0.0, theta_max, int(points))
+    bad = next((k for k, t in enumerate(grid) if not ok(t)), None)
+    if bad is None:
+        return float(theta_max)
+    if bad == 0:
+        return 0.0
+    lo, hi = grid[bad - 1], grid[bad]
+    while hi - lo > tolerance:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+    return float(lo)

@@ -14,6 +14,8 @@ def critical_cell(c, theta_max: float) -> str:
     """One result: 'stable to 20°' or '8.42° (l2, 9.30/rev)' (a real root: 'divergence')."""
     if c is None:
         return f"stable to {math.degrees(theta_max):.0f}°"
+    if c["theta"] is None:
+        return f"stable to {math.degrees(c['limit']):.1f}° (the trim's limit)"
     if c["theta"] == 0.0:
         where = "unstable at zero pitch"
     else:
@@ -27,6 +29,8 @@ def agree(a, b) -> bool:
     """Whether two mode sets' first instabilities are the same (see :data:`AGREE_DEG`)."""
     if a is None or b is None:
         return a is None and b is None
+    if a["theta"] is None or b["theta"] is None:  # stable up to a trim limit: the same limit
+        return a["theta"] is None and b["theta"] is None and abs(a["limit"] - b["limit"]) <= math.radians(AGREE_DEG)
     if a["label"] != b["label"]:
         return False
     tol = max(math.radians(AGREE_DEG), AGREE_FRACTION * abs(b["theta"]))
@@ -59,6 +63,10 @@ def study_sentence(rows, theta_max: float) -> str:
         c = res[-1]
         if c is None and agree(res[-2], res[-1]):
             continue
+        if c is not None and c["theta"] is None:
+            parts.append(f"the blade with {lag} and {torsion} is stable up to θ₀ = {math.degrees(c['limit']):.1f}°, "
+                         "where its trim leaves the moderate deflections of the linear model")
+            continue
         if c is None:
             parts.append(f"the blade with {lag} and {torsion} is stable with the most functions, but not with fewer "
                          f"({critical_cell(res[-2], theta_max)}): not converged")
@@ -84,6 +92,43 @@ def lag_effect_sentence(with_lag, without_lag, theta_max: float, blade_name: str
         return f"With and without its lag degrees of freedom, the {blade_name} is stable in hover up to θ₀ = {top}."
 
     def does(c):
+        if c is not None and c["theta"] is None:
+            return (f"is stable in hover up to θ₀ = {math.degrees(c['limit']):.1f}°, where its trim leaves the "
+                    "moderate deflections of the linear model")
         return f"is stable in hover up to θ₀ = {top}" if c is None else _onset(c) + " in hover"
     return (f"With its lag degrees of freedom the {blade_name} {does(with_lag)}; without them (flap and torsion "
             f"only) it {does(without_lag)}.")
+
+
+def _ranges_text(ranges, mu_max: float) -> str:
+    if not ranges:
+        return f"stable up to μ = {mu_max:g}"
+    bits = []
+    for lo, hi in ranges:
+        start = "already in hover" if lo == 0.0 else f"from μ = {lo:.3f}"
+        bits.append(start + (f" up to μ = {mu_max:g}" if hi is None else f" to μ = {hi:.3f}"))
+    return "unstable " + " and ".join(bits)
+
+
+def _same_ranges(a, b, tolerance: float = 0.02) -> bool:
+    if len(a) != len(b):
+        return False
+    return all(abs(x0 - y0) <= tolerance and ((x1 is None) == (y1 is None)) and (x1 is None or abs(x1 - y1) <= tolerance)
+               for (x0, x1), (y0, y1) in zip(a, b))
+
+
+def forward_sentence(name: str, collective_deg: float, with_lag, without_lag, mu_max: float, more=None,
+                     more_sets=None) -> str:
+    """A blade's Floquet answer in forward flight with and without its lag: ``with_lag``, ``without_lag`` the
+    unstable advance-ratio ranges of :func:`rotorflutter.studies.elastic_flap_lag_forward.unstable_ranges`;
+    ``more`` the ranges with lag and the Ritz functions ``more_sets`` (whether the answer is converged)."""
+    text = (f"at θ₀ = {collective_deg:.1f}° {name} is {_ranges_text(with_lag, mu_max)} with its lag, and "
+            f"{_ranges_text(without_lag, mu_max)} without it (flap and torsion only)")
+    if more is not None:
+        n = "+".join(str(k) for k in more_sets)
+        if _same_ranges(with_lag, more):
+            text += f"; with {n} functions the answer with lag is the same"
+        else:
+            text += (f"; with {n} functions it is {_ranges_text(more, mu_max)} with its lag, so that answer is not "
+                     "converged in the functions")
+    return text[0].upper() + text[1:] + "."
