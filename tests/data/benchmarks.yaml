@@ -674,6 +674,7 @@ elastic_flap_lag:
   rigid_blade: {flap_frequency: 1.15, lag_frequency: 1.5, lock: 5.0, solidity: 0.1, drag: 0.01, lag_damper: 0.03}
   elastic_blade: {flap_frequency: 1.15, lag_frequency: 1.5, torsion_frequency: 5.0, lock: 5.0}
   collective: 0.25
+  advance_ratio: 0.3
   source: >-
     reductions and closed forms of the equations of rotorflutter.studies.elastic_flap_lag (the problem of Hodges &
     Ormiston, NASA TN D-8192, 1976). The report, its figures and later papers reproducing it (finite-element and
@@ -689,6 +690,6 @@ elastic_flap_lag:
   stiffened_tolerance: 1.0e-7
   stiffened_tolerance_reason: >-
     the elastic blade's own share of the root-to-tip compliance, L/(3EI) against the hub springs' 1/k, falls as
-    1/EI: the roots differ by 4e-4 at EI = 1e2, 4e-6 at 1e4 and 4e-8 at 1e6 (m L⁴ Ω²)
+    1/EI: the roots differ by 5e-4 at EI = 1e2, 5e-6 at 1e4 and 5e-8 at 1e6 (m L⁴ Ω², 4+4 functions)
   vacuum_tolerance: 1.0e-9
   vacuum_tolerance_reason: "a gyroscopic system's roots are imaginary; the eigenvalues' round-off"

@@ -106,6 +106,27 @@ def elastic_flap_lag_rows(b):
     rows.append(_row("flap–lag–torsion", f"in vacuum about the trim deflection at θ₀ = {theta:g}: largest |Re s| (the "
                      "Coriolis pair does no work)", float(np.abs(np.linalg.eigvals(a).real).max()), 0.0,
                      "closed form; " + src, c["vacuum_tolerance"], c["vacuum_tolerance_reason"], absolute=True, unit="/rev"))
+    from ..studies import elastic_flap_lag_forward as ef
+    from ..studies import flap_lag_forward as ff
+
+    mu = float(c["advance_ratio"])
+    rb = replace(rigid, lag_frequency=1.0)
+    got = ef.exponents(el.rigid_equivalent(rb), theta, mu, (1, 1, 0), steps=64)
+    want = ff.exponents(rb, theta, mu, steps=64)
+
+    def folded(eta):
+        return np.sort_complex(np.round(eta.real, 11) + 1j * np.round(np.mod(eta.imag, 1.0), 11))
+    rows.append(_row("flap–lag–torsion", f"forward flight μ = {mu:g}, one rigid flap and lag function: largest |Δη| "
+                     "from the rigid flap–lag blade's Floquet exponents", float(np.abs(folded(got) - folded(want)).max()),
+                     0.0, "rotorflutter.studies.flap_lag_forward", c["tolerance"], c["tolerance_reason"], absolute=True,
+                     unit="/rev"))
+    fb = replace(blade, lock=float(e["lock"]))
+    eta = ef.exponents(fb, theta, mu, (3, 3, 2), steps=64)
+    rows.append(_row("flap–lag–torsion", f"forward flight μ = {mu:g}, 3+3+2 functions: sum of the Floquet real parts "
+                     "(= −mean tr M⁻¹C, Liouville)", float(eta.real.sum()),
+                     -ef.mean_damping_trace(fb, theta, mu, (3, 3, 2)), "closed form; " + src, 1e-8,
+                     "Liouville's formula against the monodromy matrix's eigenvalues (round-off of the quadratures)",
+                     unit="/rev"))
     fp = b["uh60a_fan_plot"]
     uh = flt.from_blade(load_blade(_shipped("uh60a.yaml")))
     r = el.roots(replace(uh, lock=0.0), 0.0, (4, 4, 2))

@@ -24,6 +24,8 @@ def add_parser(sub) -> None:
                    help="highest collective of the first-instability search, deg (default 20)")
     p.add_argument("--functions", default="5+5+3", metavar="NF+NL+NT",
                    help=f"Ritz functions in flap, lag and torsion (default 5+5+3; at most {MAX_FUNCTIONS} each)")
+    p.add_argument("--advance-ratio", type=float, default=None, metavar="MU",
+                   help="also the forward-flight Floquet exponents at this advance ratio, 0-0.5 (with and without lag)")
     p.add_argument("--json", action="store_true")
 
 
@@ -76,6 +78,17 @@ def run(args, out, json_text) -> int:
     upper = [i for i in np.argsort(r.roots.imag, kind="stable") if r.roots[i].imag >= -1e-12]
     with_lag = flt.critical_collective(eb, theta_max, funcs)
     no_lag = flt.critical_collective(eb, theta_max, (funcs[0], 0, funcs[2]))
+    forward = None
+    if args.advance_ratio is not None:
+        mu = float(args.advance_ratio)
+        if not (math.isfinite(mu) and 0.0 <= mu <= 0.5):
+            raise ValueError(f"--advance-ratio: expected 0 to 0.5 (reversed flow is not treated), got {mu!r}")
+        from ..studies import elastic_flap_lag_forward as ef
+
+        forward = {"advance_ratio": mu,
+                   "largest_real_with_lag_per_rev": float(ef.exponents(eb, theta, mu, funcs).real.max()),
+                   "largest_real_without_lag_per_rev": float(ef.exponents(eb, theta, mu, (funcs[0], 0, funcs[2]))
+                                                             .real.max())}
     if args.json:
         out.write(json_text({
             "blade": blade.name, "model": "elastic flap-lag-torsion in hover, quasi-steady strips "
@@ -91,7 +104,8 @@ def run(args, out, json_text) -> int:
                        "energy_shares": dict(zip(("flap", "lag", "torsion"), (float(x) for x in r.shares[i])))}
                       for i in upper],
             "first_instability": {"theta_max_deg": math.degrees(theta_max), "with_lag": _critical_dict(with_lag),
-                                  "without_lag": _critical_dict(no_lag)}}) + "\n")
+                                  "without_lag": _critical_dict(no_lag)},
+            "forward_flight": forward}) + "\n")
         return 0
     out.write(f"{blade.name}: elastic flap-lag-torsion blade in hover ({eb.root} root, quasi-steady strips), "
               f"{funcs[0]}+{funcs[1]}+{funcs[2]} Ritz functions; Lock number {eb.lock:.3f}, c_d0 {eb.drag:.4f}, "
@@ -106,4 +120,8 @@ def run(args, out, json_text) -> int:
                   + " / ".join(f"{x:.2f}" for x in r.shares[i]) + "\n")
     out.write(f"first instability up to {math.degrees(theta_max):.1f} deg (any root, real ones too): with lag "
               f"{critical_cell(with_lag, theta_max)}; without lag {critical_cell(no_lag, theta_max)}\n")
+    if forward is not None:
+        out.write(f"forward flight at mu {forward['advance_ratio']:g}, collective {math.degrees(theta):.2f} deg "
+                  f"(Floquet): largest real part {forward['largest_real_with_lag_per_rev']:+.5f}/rev with lag, "
+                  f"{forward['largest_real_without_lag_per_rev']:+.5f}/rev without\n")
     return 0
