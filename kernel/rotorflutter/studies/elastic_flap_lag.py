@@ -57,24 +57,14 @@ import numpy as np
 
 from ..structure.ritz_bases import bending_basis, torsion_basis, turned_stiffness
 from ..structure.rotating import stiffness_for_frequencies  # noqa: F401  (the blade's EI from its frequencies)
+from .elastic_flap_lag_trim import (TRIM_SLOPE_LIMIT, TRIM_TWIST_LIMIT, ElasticTrim, TrimLimitError,  # noqa: F401
+                                    _GW, _GX, check_trim, hover_trim)
 from .rigid_flap_lag import FlapLagBlade, structural_stiffness
 
-_GX, _GW = np.polynomial.legendre.leggauss(120)
-_GX, _GW = 0.5 * (_GX + 1.0), 0.5 * _GW
 _IX, _IW = np.polynomial.legendre.leggauss(40)  # inner rule of the Coriolis integral on [s, 1]
 _IX, _IW = 0.5 * (_IX + 1.0), 0.5 * _IW
 
 PARTS = ("flap", "lag", "torsion")
-#: The largest trim slope (rad) of the flap or the lag, and the largest trim twist (rad), that the linear trim and
-#: the moderate-deflection couplings are taken to hold for: beyond them :class:`TrimLimitError`.
-TRIM_SLOPE_LIMIT, TRIM_TWIST_LIMIT = 0.5, 0.3
-
-
-class TrimLimitError(ValueError):
-    """The trim deflects the blade beyond :data:`TRIM_SLOPE_LIMIT` or :data:`TRIM_TWIST_LIMIT`: the linear model
-    does not describe it."""
-
-
 @dataclass(frozen=True)
 class ElasticBlade:
     """The parameters of the elastic blade (see the module), all dimensionless.
@@ -157,32 +147,6 @@ def rigid_equivalent(rigid: FlapLagBlade) -> ElasticBlade:
                         coupling=rigid.coupling, lag_damper=rigid.lag_damper)
 
 
-@dataclass(frozen=True)
-class ElasticTrim:
-    """The trim: inflow λ (over ΩR), the Ritz coordinates of the steady flap, lag and twist, the tip values (flap
-    and lag over L, twist in rad), and in forward flight the cyclic pitch θ1c, θ1s (rad; 0 in hover)."""
-
-    inflow: float
-    flap: np.ndarray
-    lag: np.ndarray
-    twist: np.ndarray
-    tip_flap: float
-    tip_lag: float
-    tip_twist: float
-    theta_1c: float = 0.0
-    theta_1s: float = 0.0
-
-
-def _inflow(blade, theta_x):
-    """Momentum inflow λ (over ΩR) for the pitch Θ at the Gauss points: 2λ² = C_T (blade-element thrust)."""
-    e = blade.offset
-    xr = (e + _GX) / (1.0 + e)
-    k = 0.5 * blade.solidity * blade.lift_slope / (1.0 + e)
-    b, c = k * np.sum(_GW * xr), k * np.sum(_GW * theta_x * xr ** 2)
-    s = np.sign(c)
-    return float(s * (-b + np.sqrt(b * b + 8.0 * abs(c))) / 4.0)
-
-
 class _Model:
     """The Ritz matrices at one collective: built once, used for the trim and the perturbation."""
 
@@ -243,55 +207,12 @@ class _Model:
         return np.block([[kww, kwv], [kwv.T, kvv]])
 
     def trim(self, iterations: int = 100, tolerance: float = 1e-13) -> ElasticTrim:
-        b, nw, nv, nt = self.blade, *self.sizes
-        g6, delta = b.lock / 6.0, b.drag / b.lift_slope
-        (pp, _, cp), (ps, _, cq), (ch, dch) = self.phi, self.psi, self.chi
-        twist = np.zeros(nt)
-        gj, k2 = b.torsion_stiffness, b.torsion_inertia ** 2
-        for _ in range(iterations):
-            theta_x = self.theta0 + ch @ twist
-            lam = _inflow(b, theta_x)
-            lp = lam * (1.0 + b.offset)
-            f = np.concatenate([self.integral(pp, (theta_x * self.x ** 2 - lp * self.x)[:, None], g6)[:, 0],
-                                self.integral(ps, (theta_x * lp * self.x - lp ** 2 + delta * self.x ** 2)[:, None],
-                                              g6)[:, 0]])
-            q = np.linalg.solve(self.bending_stiffness(theta_x), f)
-            if nt == 0:
-                break
-            kappa = np.column_stack([cp @ q[:nw], cq @ q[nw:]])
-            _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
-            torque = 0.5 * k2 * np.sin(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
-            # the torque's slope in the twist (the propeller moment's and the bending–torsion one's), for Newton
-            slope = k2 * np.cos(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)
-            kt = gj * self.integral(dch, dch) + self.integral(ch, ch, slope)
-            new = twist + np.linalg.solve(kt, -(gj * self.integral(dch, dch) @ twist
-                                                + self.integral(ch, torque[:, None])[:, 0]))
-            done = np.max(np.abs(new - twist)) < tolerance
-            twist = new
-            if done:
-                break
-            if np.abs(ch @ twist).max() > 2.0 * TRIM_TWIST_LIMIT:
-                self.check_trim(q, twist)  # raises: the iteration has left the moderate twists
-        else:
-            raise TrimLimitError(f"elastic flap–lag blade: at θ₀ = {np.degrees(self.theta0):.1f}° the trim's twist "
-                                 "does not settle: the bending–torsion moment of the trim outgrows the torsion "
-                                 "stiffness, beyond the linear model")
-        self.check_trim(q, twist)
-        one = np.ones(1)
-        tip = [(bending_basis(self.basis, nw, one)[0] @ q[:nw])[0], (bending_basis(self.basis, nv, one)[0] @ q[nw:])[0],
-               (torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
-        return ElasticTrim(lam, q[:nw], q[nw:], twist, *map(float, tip))
+        """The hover trim (:func:`rotorflutter.studies.elastic_flap_lag_trim.hover_trim`)."""
+        return hover_trim(self, iterations, tolerance)
 
     def check_trim(self, q, twist):
         """:class:`TrimLimitError` where the trim's slopes or twist pass the limits of the linear model."""
-        nw = self.sizes[0]
-        slope = max(np.abs(self.phi[1] @ q[:nw]).max(), np.abs(self.psi[1] @ q[nw:]).max(initial=0.0))
-        turn = np.abs(self.chi[0] @ twist).max(initial=0.0)
-        if slope > TRIM_SLOPE_LIMIT or turn > TRIM_TWIST_LIMIT:
-            raise TrimLimitError(
-                f"elastic flap–lag blade: at θ₀ = {np.degrees(self.theta0):.1f}° the trim turns the blade by "
-                f"{slope:.2f} rad in bending and {turn:.2f} rad in twist, beyond the moderate deflections "
-                f"({TRIM_SLOPE_LIMIT:g} and {TRIM_TWIST_LIMIT:g} rad) the linear model holds for")
+        check_trim(self, q, twist)
 
     def matrices(self, tr: ElasticTrim, mu: float = 0.0, psi: float = 0.0):
         """(M, C, K) of the perturbation about the trim ``tr``, in hover, or at azimuth ψ and advance ratio μ (the
