@@ -147,3 +147,20 @@ def test_a_trim_beyond_moderate_deflections_is_refused_and_bounds_the_search():
     assert cell == "stable to 12.3° (the trim's limit)"
     text = fd.lag_effect_sentence({"theta": None, "limit": math.radians(12.34)}, None, math.radians(20), "X")
     assert "stable in hover up to θ₀ = 12.3°, where its trim leaves the moderate deflections" in text
+
+
+def test_the_summary_sentence_states_only_a_converged_answer(monkeypatch):
+    t = math.radians(20)
+    same = {"with_lag": [_c(8.2), _c(8.3)], "without_lag": [None, None], "sets": [(5, 5, 3), (7, 7, 4)],
+            "theta_max": t}
+    s = fd.summary_lag_sentence(same, "X")
+    assert s.startswith("With its lag degrees of freedom the X first loses stability at θ₀ = 8.20°")
+    assert s.endswith("Both are the same with 7+7+4 functions.")
+    differ = {**same, "with_lag": [None, _c(12.7, "l5", 82.0)]}
+    assert "changes with the number of Ritz functions (checked with 7+7+4)" in fd.summary_lag_sentence(differ, "X")
+    assert fd.summary_lag_sentence({"reason": "lag_stiffness is not given"}, "X") == \
+        "The elastic flap–lag–torsion model has nothing to say about the X: lag_stiffness is not given."
+    import rotorflutter as rf
+
+    goland = rf.load_blade("parameters/goland_wing.yaml")
+    assert "lag_stiffness is not given" in flt.hover_lag_effect(goland)["reason"]

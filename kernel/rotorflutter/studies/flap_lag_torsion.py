@@ -203,3 +203,19 @@ def valid_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), poi
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
     return float(lo)
+
+
+def hover_lag_effect(blade, theta_max: float = np.radians(20.0), mode_sets=((5, 5, 3), (7, 7, 4)),
+                     points: int = 41) -> dict:
+    """What the lag adds in hover, for a blade file: the elastic blade's first instability up to ``theta_max``
+    (rad) with and without its lag functions, for each of ``mode_sets`` (the last the check of the others).
+    Returns {'with_lag': [result per set], 'without_lag': [...], 'sets': mode_sets} (results as
+    :func:`critical_collective`'s), or {'reason': one line} where the file gives no lag to model."""
+    try:
+        eb = from_blade(blade)
+    except ValueError as exc:
+        return {"reason": str(exc).removeprefix(f"{blade.source}: ").removeprefix("elastic flap–lag blade: ")}
+    sets = [tuple(int(n) for n in m) for m in mode_sets]
+    return {"with_lag": [critical_collective(eb, theta_max, m, points) for m in sets],
+            "without_lag": [critical_collective(eb, theta_max, (m[0], 0, m[2]), points) for m in sets],
+            "sets": sets, "theta_max": float(theta_max)}

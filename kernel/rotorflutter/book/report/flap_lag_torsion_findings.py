@@ -132,3 +132,18 @@ def forward_sentence(name: str, collective_deg: float, with_lag, without_lag, mu
             text += (f"; with {n} functions it is {_ranges_text(more, mu_max)} with its lag, so that answer is not "
                      "converged in the functions")
     return text[0].upper() + text[1:] + "."
+
+
+def summary_lag_sentence(effect: dict, blade_name: str) -> str:
+    """The summary's sentence on the lag (``effect`` of
+    :func:`rotorflutter.studies.flap_lag_torsion.hover_lag_effect`): the hover answer with and without lag where
+    both sets of Ritz functions agree, or why there is none."""
+    if "reason" in effect:
+        return f"The elastic flap–lag–torsion model has nothing to say about the {blade_name}: {effect['reason']}."
+    w, wo = effect["with_lag"], effect["without_lag"]
+    n = "+".join(str(k) for k in effect["sets"][-1])
+    if not (agree(w[-2], w[-1]) and agree(wo[-2], wo[-1])):
+        return (f"For the {blade_name} its first instability in hover changes with the number of Ritz functions "
+                f"(checked with {n}), so it gives no statement here.")
+    return lag_effect_sentence(w[-2], wo[-2], effect["theta_max"], blade_name) + \
+        f" Both are the same with {n} functions."
