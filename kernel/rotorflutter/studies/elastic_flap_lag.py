@@ -147,6 +147,22 @@ def rigid_equivalent(rigid: FlapLagBlade) -> ElasticBlade:
                         coupling=rigid.coupling, lag_damper=rigid.lag_damper)
 
 
+@functools.lru_cache(maxsize=64)
+def _functions(basis: str, nw: int, nv: int, nt: int):
+    """The Ritz functions at the Gauss points (flap, lag, torsion), the bending functions' root slopes and the lag
+    functions' tails ∫ₛ¹ ψ_j of the Coriolis integral: the same for every collective, so computed once per set.
+    Read-only: the arrays are shared."""
+    phi, psi, chi = bending_basis(basis, nw, _GX), bending_basis(basis, nv, _GX), torsion_basis(nt, _GX)
+    zero = np.zeros(1)
+    slopes = (bending_basis(basis, nw, zero)[1][0], bending_basis(basis, nv, zero)[1][0])
+    tails = np.empty((_GX.size, nv))
+    for i, s in enumerate(_GX):
+        tails[i] = (1.0 - s) * (_IW @ bending_basis(basis, nv, s + (1.0 - s) * _IX)[0])
+    for a in (*phi, *psi, *chi, *slopes, tails):
+        a.setflags(write=False)
+    return phi, psi, chi, slopes, tails
+
+
 class _Model:
     """The Ritz matrices at one collective: built once, used for the trim and the perturbation."""
 
@@ -160,22 +176,9 @@ class _Model:
         self.blade, self.theta0, self.sizes = blade, float(theta0), (nw, nv, nt)
         # a hinge with springs: the rigid mode and clamped–free functions (a stiff spring's root moment is free)
         self.basis = "sprung" if blade.root == "hinged" and any(blade.root_springs) else blade.root
-        self.phi = bending_basis(self.basis, nw, _GX)
-        self.psi = bending_basis(self.basis, nv, _GX)
-        self.chi = torsion_basis(nt, _GX)
-        zero = np.zeros(1)
-        self.root_slopes = (bending_basis(self.basis, nw, zero)[1][0], bending_basis(self.basis, nv, zero)[1][0])
+        self.phi, self.psi, self.chi, self.root_slopes, self.lag_tails = _functions(self.basis, nw, nv, nt)
         self.x = blade.offset + _GX
         self.tau = 0.5 * (1.0 - _GX ** 2) + blade.offset * (1.0 - _GX)
-
-    @functools.cached_property
-    def lag_tails(self):
-        """∫ₛ¹ ψ_j at the Gauss points (len, nv): the lag functions' tails of the Coriolis integral."""
-        nv = self.sizes[1]
-        tail = np.empty((_GX.size, nv))
-        for i, s in enumerate(_GX):
-            tail[i] = (1.0 - s) * (_IW @ bending_basis(self.basis, nv, s + (1.0 - s) * _IX)[0])
-        return tail
 
     def integral(self, a, b, weight=1.0):
         return (a * (_GW * weight)[:, None]).T @ b

@@ -112,17 +112,23 @@ def critical_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), 
     (per rev, just past the boundary), ``shares`` (its flap, lag and torsion energy), ``part`` and ``label``. Where
     the trim leaves the linear model's moderate deflections first (:func:`valid_collective`), ``theta`` is None and
     ``limit`` (rad) says where: stable up to there, unknown beyond."""
-    limit = valid_collective(blade, theta_max, modes, points)
+    from .elastic_flap_lag import TrimLimitError
+
     grid = np.linspace(0.0, theta_max, int(points))
-    grid = np.append(grid[grid < limit], limit) if limit < theta_max else grid
     found = None
     for k, t in enumerate(grid):
-        if roots(blade, t, modes).growth > GROWTH_TOLERANCE:
+        try:
+            growth = roots(blade, t, modes).growth
+        except TrimLimitError:  # the trim leaves the linear model between the last grid point and this one
+            limit = 0.0 if k == 0 else valid_collective(blade, t, modes, points=2, low=grid[k - 1])
+            if k and roots(blade, limit, modes).growth > GROWTH_TOLERANCE:  # unstable just inside: bisect there
+                grid, found = np.array([grid[k - 1], limit]), 1
+                break
+            return {"theta": None, "limit": float(limit), "root": None, "shares": None, "part": None, "label": None}
+        if growth > GROWTH_TOLERANCE:
             found = k
             break
     if found is None:
-        if limit < theta_max:
-            return {"theta": None, "limit": float(limit), "root": None, "shares": None, "part": None, "label": None}
         return None
     lo, hi = (0.0, 0.0) if found == 0 else (grid[found - 1], grid[found])
     while hi - lo > tolerance:
@@ -179,10 +185,11 @@ def hub_and_blade(flap_frequency: float, lag_frequency: float, coupling: float, 
 
 
 def valid_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), points: int = 41,
-                     tolerance: float = 1e-4) -> float:
+                     tolerance: float = 1e-4, low: float = 0.0) -> float:
     """The highest collective (rad, at most ``theta_max``) up to which the trim stays within the linear model's
     moderate deflections (:class:`~rotorflutter.studies.elastic_flap_lag.TrimLimitError` beyond), bracketed on
-    ``points`` collectives from zero and bisected; 0 if even zero pitch passes them."""
+    ``points`` collectives from ``low`` (0, or a collective known to be within them) and bisected; ``low`` if even
+    it passes them."""
     from .elastic_flap_lag import TrimLimitError
 
     def ok(t):
@@ -192,12 +199,12 @@ def valid_collective(blade: ElasticBlade, theta_max: float, modes=(5, 5, 3), poi
             return False
         return True
 
-    grid = np.linspace(0.0, theta_max, int(points))
+    grid = np.linspace(low, theta_max, int(points))
     bad = next((k for k, t in enumerate(grid) if not ok(t)), None)
     if bad is None:
         return float(theta_max)
     if bad == 0:
-        return 0.0
+        return float(low)
     lo, hi = grid[bad - 1], grid[bad]
     while hi - lo > tolerance:
         mid = 0.5 * (lo + hi)
