@@ -24,13 +24,13 @@ class Runtime(NamedTuple):
 
 #: Every measured command, in the order a new user runs them.
 RUNTIMES = (
-    Runtime("make venv", 36.0, "the first time: the venv from requirements-lock.txt (pip's cache warm)"),
-    Runtime("make book", 266.0, "the first build of the default blade, numba's cache empty"),
-    Runtime("make book", 7.0, "again, nothing changed: every chapter re-used"),
-    Runtime("make chapter NAME=…", 12.0, "after editing one chapter: that chapter and Sphinx"),
-    Runtime("make book BLADE=…", 246.0, "another blade's whole book (numba warm, its facts not cached)"),
-    Runtime("make pdf", 18.0, "the built site printed to a PDF (Chromium)"),
-    Runtime("make check", 137.0, "the fast tier of the tests, two processes"),
+    Runtime("make venv", 45.0, "the first time: the venv from requirements-lock.txt (pip's cache warm)"),
+    Runtime("make book", 337.0, "the first build of the default blade, numba's cache empty"),
+    Runtime("make book", 11.0, "again, nothing changed: every chapter re-used"),
+    Runtime("make chapter NAME=…", 21.0, "after editing one chapter: that chapter and Sphinx"),
+    Runtime("make book BLADE=…", 337.0, "another blade's whole book (numba warm, its facts not cached)"),
+    Runtime("make pdf", 28.0, "the built site printed to a PDF (Chromium)"),
+    Runtime("make check", 211.0, "the fast tier of the tests, two processes"),
     Runtime("make test", 1059.0, "the whole test suite (CI=true .ci/run from a fresh clone)"),
 )
 
