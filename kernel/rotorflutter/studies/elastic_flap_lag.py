@@ -1,5 +1,6 @@
 r"""Elastic flap–lag–torsion of a rotating uniform blade in hover, about its trim state (the problem of Hodges &
-Ormiston, NASA TN D-8192, 1976, whose text was not available to this project: the equations are derived here).
+Ormiston, NASA TN D-8192, 1976, whose text was not available to this project: the equations are derived here);
+:mod:`rotorflutter.studies.elastic_flap_lag_forward` takes the same strips into forward flight.
 
 The uniform beam of length L rotates at Ω about an axis e L inboard of its root (cantilevered, or hinged with root
 springs); s = r/L − e ∈ [0, 1] runs from the root, lengths are in L, time in 1/Ω (per rev), forces per length in
@@ -11,8 +12,9 @@ s; with root springs the rigid mode and clamped–free modes) for w and v, the c
 m L⁴ Ω², turn with the local pitch Θ(s) = θ₀ + φ₀(s): with the curvature κ = (w″, v″) the flatwise and edgewise
 curvatures are w″ cos Θ + v″ sin Θ and w″ sin Θ − v″ cos Θ, so the bending energy is ½ κᵀ K(Θ) κ with
 :math:`K_{ww} = EI_1\cos^2\Theta + EI_2\sin^2\Theta`, :math:`K_{vv} = EI_1\sin^2\Theta + EI_2\cos^2\Theta`,
-:math:`K_{wv} = (EI_1 - EI_2)\sin\Theta\cos\Theta` (the elastic flap–lag coupling through the pitch; the whole
-blade is outboard of the pitch bearing, Ormiston & Hodges' R = 1). Expanded to second order in the perturbation,
+:math:`K_{wv} = (EI_1 - EI_2)\sin\Theta\cos\Theta` (the elastic flap–lag coupling through the pitch; a cantilever
+is all outboard of the pitch bearing, Ormiston & Hodges' R = 1; hub springs, which do not turn, give R < 1 —
+:func:`rotorflutter.studies.flap_lag_torsion.hub_and_blade`). Expanded to second order in the perturbation,
 K(Θ + φ) adds the bending–torsion coupling :math:`\varphi\,\kappa_0^T K'(\Theta)\,\delta\kappa` and the torsion
 stiffness :math:`\tfrac12\varphi^2\kappa_0^T K''\kappa_0` (κ₀ the trim curvature): these are the (EI₂ − EI₁) terms
 of the moderate-deflection theory, the only bending–torsion terms kept. The centrifugal tension
@@ -42,7 +44,8 @@ out.
 
 **Trim.** The steady flap, lag and twist balance the steady loads: uniform momentum inflow from the blade-element
 thrust (with the twist), the bending deflections from the loads at Θ(s) (linear, through K(Θ)), the twist from the
-propeller moment and the steady bending–torsion moment ½ κ₀ᵀK′κ₀, iterated to a fixed point.
+propeller moment and the steady bending–torsion moment ½ κ₀ᵀK′κ₀, iterated to a fixed point
+(:mod:`rotorflutter.studies.elastic_flap_lag_trim`, which refuses a trim beyond moderate deflections).
 
 The perturbation about the trim is M q″ + C q′ + K q = 0 in the Ritz coordinates; its roots s (per rev) are the
 blade's. :func:`roots` gives each its flap, lag and torsion shares of energy (the mean of the kinetic and strain
@@ -65,6 +68,8 @@ _IX, _IW = np.polynomial.legendre.leggauss(40)  # inner rule of the Coriolis int
 _IX, _IW = 0.5 * (_IX + 1.0), 0.5 * _IW
 
 PARTS = ("flap", "lag", "torsion")
+
+
 @dataclass(frozen=True)
 class ElasticBlade:
     """The parameters of the elastic blade (see the module), all dimensionless.
