@@ -30,8 +30,9 @@ from __future__ import annotations
 import numpy as np
 
 from .elastic_flap_lag import TRIM_TWIST_LIMIT, ElasticBlade, ElasticTrim, TrimLimitError, _GW, _Model
+from .elastic_flap_lag_trim import twist_step
 from .flap_lag_forward import _inflow, advance_ratio_ranges
-from ..structure.ritz_bases import bending_basis, torsion_basis, turned_stiffness
+from ..structure.ritz_bases import bending_basis, torsion_basis
 
 #: Azimuths of the trim's averages and harmonics (midpoints), as the rigid blade's trim.
 TRIM_AZIMUTHS = 64
@@ -49,7 +50,7 @@ def trim(blade: ElasticBlade, theta0: float, mu: float, modes=(3, 3, 2), iterati
 def _forward_trim(model: _Model, mu: float, iterations: int, tolerance: float) -> ElasticTrim:
     b, (nw, nv, nt) = model.blade, model.sizes
     g6, delta = b.lock / 6.0, b.drag / b.lift_slope
-    (pp, dp, cp), (ps, _, cq), (ch, dch) = model.phi, model.psi, model.chi
+    (pp, dp, _), (ps, _, _), (ch, _) = model.phi, model.psi, model.chi
     psi = (np.arange(TRIM_AZIMUTHS) + 0.5) * (2.0 * np.pi / TRIM_AZIMUTHS)
     cps, sps = np.cos(psi)[:, None], np.sin(psi)[:, None]  # (azimuth, strip)
     e, x = b.offset, model.x[None, :]
@@ -57,7 +58,6 @@ def _forward_trim(model: _Model, mu: float, iterations: int, tolerance: float) -
     sa = b.solidity * b.lift_slope
     q, twist = np.zeros(nw + nv), np.zeros(nt)
     t1c = t1s = lam = 0.0
-    gj, k2 = b.torsion_stiffness, b.torsion_inertia ** 2
 
     def loads(theta, lam_, slope):
         """F_w, F_v (azimuth, strip) over m L Ω² at the trim shape of slope w₀′ and pitch ``theta``."""
@@ -89,16 +89,7 @@ def _forward_trim(model: _Model, mu: float, iterations: int, tolerance: float) -
         fw, fv = loads(theta_s[None, :] + t1c_new * cps + t1s_new * sps, lam, slope)
         f = np.concatenate([(fw.mean(axis=0) * _GW) @ pp, (fv.mean(axis=0) * _GW) @ ps])
         q_new = np.linalg.solve(model.bending_stiffness(theta_s), f)
-        if nt:
-            kappa = np.column_stack([cp @ q_new[:nw], cq @ q_new[nw:]])
-            _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_s)
-            torque = 0.5 * k2 * np.sin(2 * theta_s) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
-            slope = k2 * np.cos(2 * theta_s) + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)
-            kt = gj * model.integral(dch, dch) + model.integral(ch, ch, slope)
-            twist_new = twist + np.linalg.solve(kt, -(gj * model.integral(dch, dch) @ twist
-                                                      + model.integral(ch, torque[:, None])[:, 0]))
-        else:
-            twist_new = twist
+        twist_new = twist_step(model, q_new, twist, theta_s) if nt else twist
         change = max(np.max(np.abs(q_new - q)), np.max(np.abs(twist_new - twist), initial=0.0),
                      abs(t1c_new - t1c), abs(t1s_new - t1s))
         q, twist, t1c, t1s = q_new, twist_new, float(t1c_new), float(t1s_new)

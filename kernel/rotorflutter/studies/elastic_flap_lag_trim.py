@@ -55,9 +55,8 @@ def hover_trim(model, iterations: int = 100, tolerance: float = 1e-13) -> Elasti
     """The hover trim of a :class:`rotorflutter.studies.elastic_flap_lag._Model` (the module's rule)."""
     b, nw, nv, nt = model.blade, *model.sizes
     g6, delta = b.lock / 6.0, b.drag / b.lift_slope
-    (pp, _, cp), (ps, _, cq), (ch, dch) = model.phi, model.psi, model.chi
+    (pp, _, _), (ps, _, _), (ch, _) = model.phi, model.psi, model.chi
     twist = np.zeros(nt)
-    gj, k2 = b.torsion_stiffness, b.torsion_inertia ** 2
     for _ in range(iterations):
         theta_x = model.theta0 + ch @ twist
         lam = _inflow(b, theta_x)
@@ -68,14 +67,7 @@ def hover_trim(model, iterations: int = 100, tolerance: float = 1e-13) -> Elasti
         q = np.linalg.solve(model.bending_stiffness(theta_x), f)
         if nt == 0:
             break
-        kappa = np.column_stack([cp @ q[:nw], cq @ q[nw:]])
-        _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
-        torque = 0.5 * k2 * np.sin(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
-        # the torque's slope in the twist (the propeller moment's and the bending–torsion one's), for Newton
-        slope = k2 * np.cos(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)
-        kt = gj * model.integral(dch, dch) + model.integral(ch, ch, slope)
-        new = twist + np.linalg.solve(kt, -(gj * model.integral(dch, dch) @ twist
-                                            + model.integral(ch, torque[:, None])[:, 0]))
+        new = twist_step(model, q, twist, theta_x)
         done = np.max(np.abs(new - twist)) < tolerance
         twist = new
         if done:
@@ -91,6 +83,22 @@ def hover_trim(model, iterations: int = 100, tolerance: float = 1e-13) -> Elasti
     tip = [(bending_basis(model.basis, nw, one)[0] @ q[:nw])[0], (bending_basis(model.basis, nv, one)[0] @ q[nw:])[0],
            (torsion_basis(nt, one)[0] @ twist)[0] if nt else 0.0]
     return ElasticTrim(lam, q[:nw], q[nw:], twist, *map(float, tip))
+
+
+def twist_step(model, q, twist, theta_x):
+    """One Newton step on the trim twist: GJ φ″ balances the propeller moment ½k_m² sin 2Θ and the bending–torsion
+    moment ½κ₀ᵀK′κ₀ of the deflection ``q`` at the pitch Θ(s) = ``theta_x``; the slope of both in the twist (the
+    propeller moment's k_m² cos 2Θ and ½κ₀ᵀK″κ₀) makes the step."""
+    b, nw = model.blade, model.sizes[0]
+    (_, _, cp), (_, _, cq), (ch, dch) = model.phi, model.psi, model.chi
+    gj, k2 = b.torsion_stiffness, b.torsion_inertia ** 2
+    kappa = np.column_stack([cp @ q[:nw], cq @ q[nw:]])
+    _, d, dd = turned_stiffness(b.flap_stiffness, b.lag_stiffness, theta_x)
+    torque = 0.5 * k2 * np.sin(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, d, kappa)
+    slope = k2 * np.cos(2 * theta_x) + 0.5 * np.einsum("ni,nij,nj->n", kappa, dd, kappa)
+    kt = gj * model.integral(dch, dch) + model.integral(ch, ch, slope)
+    return twist + np.linalg.solve(kt, -(gj * model.integral(dch, dch) @ twist
+                                         + model.integral(ch, torque[:, None])[:, 0]))
 
 
 def check_trim(model, q, twist):
