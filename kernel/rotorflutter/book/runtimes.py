@@ -31,7 +31,7 @@ RUNTIMES = (
     Runtime("make book BLADE=…", 337.0, "another blade's whole book (numba warm, its facts not cached)"),
     Runtime("make pdf", 28.0, "the built site printed to a PDF (Chromium)"),
     Runtime("make check", 211.0, "the fast tier of the tests, two processes"),
-    Runtime("make test", 1399.0, "the whole test suite (CI=true .ci/run from a fresh clone)"),
+    Runtime("make test", 1203.0, "the whole test suite (CI=true .ci/run from a fresh clone)"),
 )
 
 
